@@ -1,0 +1,45 @@
+# bioswim: `make help` lists the targets. Every target installs what it needs into .venv first.
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+export MUJOCO_GL ?= egl
+
+.DEFAULT_GOAL := help
+.PHONY: help install demo test test-slow lint format bench clean
+
+help: ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet torch==2.13.0  # the CPU wheel on local disk, before anything asks for torch
+	$(BIN)/python -m pip install --quiet -e '.[test]' --config-settings editable_mode=compat
+	touch $(STAMP)
+
+install: $(STAMP) ## create or reuse .venv and install bioswim with its test extras
+
+demo: $(STAMP) ## install, then run the headline study (fish_speed, paper scale) into outputs/fish_speed
+	$(BIN)/bioswim run study=fish_speed
+
+test: $(STAMP) ## install, then run the test suite (without the slow tests)
+	$(BIN)/python -m pytest -q
+
+test-slow: $(STAMP) ## run only the slow tests (paper-scale runs)
+	$(BIN)/python -m pytest -q -m slow
+
+lint: $(STAMP) ## ruff lint and format check
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+format: $(STAMP) ## apply ruff's fixes and formatting
+	$(BIN)/ruff check --fix .
+	$(BIN)/ruff format .
+
+bench: $(STAMP) ## measure throughput and overheads (prints the figures the issues ask for)
+	$(BIN)/python bench/fish_sim.py
+	$(BIN)/python bench/fish_speed_study.py
+
+clean: ## remove outputs/ and caches (keeps .venv)
+	rm -rf outputs multirun .pytest_cache .ruff_cache .hypothesis

@@ -1,0 +1,1 @@
+"""Analysis: gait metrics, claim checks and plots computed from run records."""

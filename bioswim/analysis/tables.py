@@ -1,0 +1,37 @@
+"""Tables computed from a study's summary (one row per run)."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+
+def ok_runs(summary: pd.DataFrame) -> pd.DataFrame:
+    """The runs that finished `ok`."""
+    return summary[summary["status"] == "ok"] if "status" in summary else summary
+
+
+def seed_mean(summary: pd.DataFrame, metric: str, keys: list[str]) -> pd.DataFrame:
+    """The metric averaged over seeds for each combination of keys (ok runs only)."""
+    runs = ok_runs(summary)
+    if runs.empty or metric not in runs:
+        return pd.DataFrame(columns=[*keys, metric])
+    return runs.groupby(keys, sort=True)[metric].mean().reset_index()
+
+
+def group_label(keys: list[str], values) -> str:
+    """'amplitude_deg=20, waveform=sine' for a group of a groupby."""
+    values = values if isinstance(values, tuple) else (values,)
+    return ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in zip(keys, values, strict=True))
+
+
+def optimum_table(summary: pd.DataFrame, metric: str, over: str, by: list[str], title: str = "") -> pd.DataFrame:
+    """For each group of `by`, the value of `over` at which the seed-mean metric is highest, and that metric."""
+    means = seed_mean(summary, metric, [*by, over])
+    rows = []
+    for values, group in means.groupby(by, sort=True):
+        best = group.loc[group[metric].idxmax()]
+        values = values if isinstance(values, tuple) else (values,)
+        rows.append({**dict(zip(by, values, strict=True)), f"best_{over}": best[over], metric: best[metric]})
+    table = pd.DataFrame(rows, columns=[*by, f"best_{over}", metric])
+    table.attrs["title"] = title or f"Best {over} by {', '.join(by)}"
+    return table

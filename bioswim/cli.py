@@ -1,0 +1,121 @@
+"""The `bioswim` command: list studies, run one (through Hydra), rebuild a study folder's report."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from bioswim.errors import ConfigError
+
+USAGE = """\
+bioswim list                               the studies, with their paper and figure
+bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
+bioswim report PATH                        rebuild summary, claims, figures and report from a study folder"""
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = argparse.ArgumentParser(prog="bioswim", description=USAGE, formatter_class=argparse.RawTextHelpFormatter)
+    commands = parser.add_subparsers(dest="command", required=True)
+    listing = commands.add_parser("list", help="list the studies")
+    listing.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
+    commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
+    report = commands.add_parser("report", help="rebuild a study folder's report from its records")
+    report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
+    try:
+        if argv[:1] == ["run"]:
+            args = run_parser().parse_intermixed_args(argv[1:])
+            return run_command(args.overrides, [args.config_dir] if args.config_dir else [], argv)
+        args = parser.parse_args(argv)
+        if args.command == "list":
+            return list_command(args.config_dir)
+        return report_command(args.path)
+    except ConfigError as exc:
+        print(f"bioswim: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def run_parser() -> argparse.ArgumentParser:
+    """The arguments of `bioswim run`: Hydra overrides, in any order with the two flags."""
+    run = argparse.ArgumentParser(prog="bioswim run", description="Run a study's sweep: bioswim run study=NAME ...")
+    run.add_argument("--config-dir", "-cd", type=Path, help="a folder with your own conf groups and studies/")
+    run.add_argument("--multirun", "-m", action="store_true", help="accepted from Hydra habit: run always sweeps")
+    run.add_argument("overrides", nargs="*", help="Hydra overrides: study=NAME, key=value, key=a,b,c")
+    return run
+
+
+def list_command(config_dirs: list[Path]) -> int:
+    """Print every study: name, paper file, figure, description."""
+    from bioswim.study_spec import list_studies, load_study
+
+    specs = [load_study(path) for path in list_studies(config_dirs).values()]
+    width = max((len(s.name) for s in specs), default=0)
+    for spec in specs:
+        print(f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}")
+    return 0
+
+
+def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str]) -> int:
+    """Plan and validate the sweep, run it through Hydra, aggregate the study folder, print the claims."""
+    from bioswim.plan import plan_sweep
+    from bioswim.study import aggregate
+
+    config_dirs = config_dirs + searchpath_dirs(overrides)
+    plan = plan_sweep(overrides, config_dirs)
+    plan.write(["bioswim", *argv])
+    launch_hydra(plan.hydra_argv(), config_dirs[:1])
+    outcome = aggregate(plan.sweep_dir)
+    print_outcome(plan.sweep_dir, outcome)
+    return 0 if outcome.all_ok() else 1
+
+
+def report_command(path: Path) -> int:
+    """Rebuild a study folder's summary, claims, figures and report; print the claims."""
+    from bioswim.study import aggregate
+
+    outcome = aggregate(path)
+    print_outcome(path, outcome)
+    return 0 if outcome.all_ok() else 1
+
+
+def searchpath_dirs(overrides: list[str]) -> list[Path]:
+    """Folders named in a `hydra.searchpath=[file://...]` override, where user studies may live too."""
+    for line in overrides:
+        if line.startswith("hydra.searchpath="):
+            items = line.split("=", 1)[1].strip("[]").split(",")
+            return [Path(item.strip().removeprefix("file://")) for item in items if item.strip().startswith("file://")]
+    return []
+
+
+def launch_hydra(hydra_argv: list[str], config_dirs: list[Path]) -> None:
+    """Run Hydra's multirun over execute_run with this command line."""
+    import hydra
+
+    from bioswim.config import CONF_DIR
+    from bioswim.run import execute_run
+
+    entry = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(execute_run)
+    extra = ["--config-dir", str(config_dirs[0])] if config_dirs else []
+    saved = sys.argv
+    sys.argv = ["bioswim", *extra, *hydra_argv]
+    try:
+        entry()
+    finally:
+        sys.argv = saved
+
+
+def print_outcome(study_dir: Path, outcome) -> None:
+    """The claims table and where the study folder is."""
+    counts = ", ".join(f"{n} {status}" for status, n in outcome.counts().items())
+    print(f"\n{outcome.spec.name}: {len(outcome.summary)} runs ({counts}) in {study_dir}")
+    width = max((len(c["id"]) for c in outcome.claims), default=5)
+    for claim in outcome.claims:
+        print(f"  {'HOLDS' if claim['ok'] else 'FAILS'}  {claim['id']:<{width}}  {claim['text']}")
+    print(f"report: {study_dir / 'report.md'}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,98 @@
+"""Typed validation of a run's composed config, before anything is built or written.
+
+Each component config (robot, task, algo) names its class with `_target_`; the class's keyword signature,
+with pydantic `Field` constraints in its annotations, is the schema: one source of truth for names, types,
+ranges and defaults. Hydra's `instantiate` builds the object from the same node.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import inspect
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+from pydantic import BaseModel, ConfigDict, ValidationError, create_model
+
+from bioswim.errors import ConfigError
+
+COMPONENTS = ("robot", "task", "algo")
+# constructor arguments that bioswim passes itself rather than reading from the config
+INJECTED = {"robot"}
+
+PACKAGE_ROOT = Path(__file__).resolve().parent.parent
+CONF_DIR = PACKAGE_ROOT / "conf"
+STUDIES_DIR = PACKAGE_ROOT / "studies"
+
+
+def import_target(path: str) -> Any:
+    """The object named by a dotted `_target_` path."""
+    module_name, _, attribute = path.rpartition(".")
+    try:
+        return getattr(importlib.import_module(module_name), attribute)
+    except (ImportError, AttributeError, ValueError) as exc:
+        raise ConfigError(f"_target_={path!r} cannot be imported: {exc}") from None
+
+
+@functools.cache
+def schema_of(target: str) -> type[BaseModel]:
+    """A pydantic model of the keyword arguments of the class (or function) named by target."""
+    obj = import_target(target)
+    signature = inspect.signature(obj, eval_str=True)
+    fields: dict[str, Any] = {}
+    for name, parameter in signature.parameters.items():
+        if name in INJECTED or parameter.kind in (parameter.VAR_POSITIONAL, parameter.VAR_KEYWORD):
+            continue
+        annotation = Any if parameter.annotation is inspect.Parameter.empty else parameter.annotation
+        default = ... if parameter.default is inspect.Parameter.empty else parameter.default
+        fields[name] = (annotation, default)
+    return create_model(
+        f"{obj.__name__}Config", __config__=ConfigDict(extra="forbid", arbitrary_types_allowed=True), **fields
+    )
+
+
+def allowed_keys(target: str) -> list[str]:
+    """The config keys a component accepts."""
+    return list(schema_of(target).model_fields)
+
+
+def validate_component(section: str, node: Any) -> dict[str, Any]:
+    """Validate one component node against its class's schema; return its parameters with defaults filled."""
+    if not isinstance(node, dict) or "_target_" not in node:
+        raise ConfigError(f"{section}: must be a mapping with a _target_ naming its class")
+    params = {k: v for k, v in node.items() if k != "_target_"}
+    target = node["_target_"]
+    try:
+        model = schema_of(target).model_validate(params)
+    except ValidationError as exc:
+        raise ConfigError(describe_validation_error(section, target, exc)) from None
+    return model.model_dump()
+
+
+def describe_validation_error(section: str, target: str, exc: ValidationError) -> str:
+    """One line naming the first offending key, its value and what is allowed."""
+    error = exc.errors()[0]
+    key = ".".join(str(part) for part in (section, *error["loc"]))
+    if error["type"] == "extra_forbidden":
+        return f"unknown key {key}; allowed keys: {', '.join(allowed_keys(target))}"
+    message = error["msg"]
+    if error["type"] in ("float_parsing", "int_parsing", "float_type", "int_type"):
+        message = "expected a number"
+    return f"{key}={error['input']!r}: {message}"
+
+
+def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
+    """Validate a composed run config: each component, the seed, and the checks across components."""
+    container = OmegaConf.to_container(cfg, resolve=True)
+    assert isinstance(container, dict)
+    seed = container.get("seed")
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise ConfigError(f"seed={seed!r}: expected a non-negative integer")
+    params = {section: validate_component(section, container.get(section)) for section in COMPONENTS}
+    for section in COMPONENTS:
+        check = getattr(import_target(container[section]["_target_"]), "check_config", None)
+        if check is not None:
+            check(params[section], params["robot"])
+    return params

@@ -1,0 +1,1 @@
+"""What is not learned: open-loop command generators and classical controllers."""

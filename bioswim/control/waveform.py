@@ -1,0 +1,45 @@
+"""Periodic open-loop servo commands: square, sine and triangle waves (seed 001, Fig. 5)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import Field
+
+Shape = Literal["square", "sine", "triangle"]
+
+
+def unit_wave(shape: Shape, phase_cycles: np.ndarray) -> np.ndarray:
+    """A wave of unit amplitude at the given phases, in cycles (1.0 = one period), starting upward."""
+    fraction = np.mod(phase_cycles, 1.0)
+    if shape == "sine":
+        return np.sin(2.0 * np.pi * fraction)
+    if shape == "square":
+        return np.where(fraction < 0.5, 1.0, -1.0)
+    if shape == "triangle":
+        return 4.0 * np.abs(np.mod(fraction - 0.25, 1.0) - 0.5) - 1.0
+    raise ValueError(f"unknown waveform {shape!r}; allowed: square, sine, triangle")
+
+
+class Waveform:
+    """An open-loop controller that drives the command between −Φ and Φ with a periodic wave."""
+
+    def __init__(
+        self,
+        waveform: Shape = "square",
+        frequency_hz: Annotated[float, Field(gt=0, le=100)] = 1.0,
+        phase_deg: float = 0.0,
+    ) -> None:
+        self.waveform = waveform
+        self.frequency_hz = frequency_hz
+        self.phase_cycles = phase_deg / 360.0
+
+    def normalized_commands(self, times_s: np.ndarray) -> np.ndarray:
+        """The wave in [−1, 1] at the given times; the task scales it by its amplitude Φ."""
+        return unit_wave(self.waveform, self.frequency_hz * times_s + self.phase_cycles)
+
+    def execute(self, task, seed: int, run_dir) -> tuple[dict[str, float], dict[str, np.ndarray]]:
+        """Drive the task open loop for one episode: its metrics and its time series."""
+        del seed, run_dir  # an open-loop wave is deterministic and saves nothing of its own
+        return task.evaluate_open_loop(self.normalized_commands(task.control_times()))

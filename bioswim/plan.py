@@ -1,0 +1,175 @@
+"""Turn `bioswim run study=NAME [overrides]` into a validated sweep for Hydra, before anything is written."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from hydra import compose, initialize_config_dir
+from hydra._internal.config_loader_impl import get_overrides_dirname
+from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+from hydra.core.global_hydra import GlobalHydra
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.core.override_parser.types import Override
+from hydra.errors import ConfigCompositionException, HydraException, MissingConfigException, OverrideParseException
+from omegaconf import OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from bioswim.compose import JobComposer, parse_all, parse_override
+from bioswim.config import CONF_DIR, validate_run_config
+from bioswim.errors import ConfigError
+from bioswim.records import write_atomic
+from bioswim.study_spec import StudySpec, find_study, load_study
+
+PLAN = "sweep.json"
+STUDY_COPY = "study.yaml"
+GROUPS = ("robot", "task", "algo", "profile")
+
+
+@dataclass
+class SweepPlan:
+    """Everything Hydra needs for a study's sweep, and what the report needs to find its runs."""
+
+    study: StudySpec
+    study_file: Path
+    profile: str
+    sweep_dir: Path
+    overrides: list[str]  # task overrides in Hydra's grammar, sweeps included
+    hydra_overrides: list[str]  # hydra.* overrides
+    run_names: list[str] = field(default_factory=list)  # runs/<name> of every job, in launch order
+
+    def hydra_argv(self) -> list[str]:
+        """The command line to hand to Hydra (multirun)."""
+        return ["--multirun", *self.overrides, *self.hydra_overrides]
+
+    def write(self, command: list[str]) -> None:
+        """Record the plan in the study folder: the study file as run, the command and the runs expected."""
+        self.sweep_dir.mkdir(parents=True, exist_ok=True)
+        write_atomic(self.sweep_dir / STUDY_COPY, self.study_file.read_text())
+        plan = {"study": self.study.name, "profile": self.profile, "command": command, "runs": self.run_names}
+        write_atomic(self.sweep_dir / PLAN, json.dumps(plan, indent=1) + "\n")
+
+
+def parse_overrides(args: list[str]) -> list[Override]:
+    """Parse command-line overrides with Hydra's grammar; bad syntax is a ConfigError naming the argument."""
+    parser = OverridesParser.create()
+    parsed = []
+    for arg in args:
+        try:
+            parsed.extend(parser.parse_overrides([arg]))
+        except OverrideParseException as exc:
+            reason = str(exc).splitlines()[0]
+            raise ConfigError(f"cannot parse override {arg!r}: {reason}") from None
+    return parsed
+
+
+def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
+    """The sweep that `bioswim run` will launch: study selections, fixed overrides, sweep, then the user's."""
+    user = parse_overrides(args)
+    by_key = {o.get_key_element(): o for o in user}
+    if "study" not in by_key:
+        raise ConfigError("study is required: bioswim run study=NAME [overrides]  (see `bioswim list`)")
+    if by_key["study"].is_sweep_override():
+        raise ConfigError("study: give one study per command (bioswim reproduce runs several)")
+    study_file = find_study(str(by_key["study"].value()), config_dirs)
+    profile = str(by_key["profile"].value()) if "profile" in by_key else "full"
+    if "profile" in by_key and by_key["profile"].is_sweep_override():
+        raise ConfigError("profile: give one profile per command")
+    spec = load_study(study_file)
+    study = spec.resolved(profile)
+
+    lines = {"study": f"study={spec.name}", "profile": f"profile={profile}"}
+    lines.update({key: f"{key}={value}" for key, value in study.fixed_overrides().items()})
+    lines.update({key: f"{key}={value}" for key, value in study.sweep_overrides().items()})
+    hydra_lines: dict[str, str] = {}
+    for override in user:
+        key = override.get_key_element()
+        if override.is_hydra_override():
+            hydra_lines[key] = override.input_line
+        elif key not in ("study", "profile"):
+            lines[key] = override.input_line
+    overrides = list(lines.values())
+    parsed = parse_overrides(overrides)
+    swept = set(study.sweep_overrides()) | {o.get_key_element() for o in parsed if o.is_sweep_override()}
+    for o in parsed:
+        if o.is_sweep_override() and not list(o.sweep_string_iterator()):
+            raise ConfigError(f"{o.get_key_element()}: the sweep has no values; give at least one")
+    fixed_keys = [o.get_key_element() for o in parsed if o.get_key_element() not in swept]
+
+    sweep_dir = _sweep_dir(hydra_lines, spec.name, profile)
+    hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={sweep_dir}"
+    hydra_lines["hydra.job.config.override_dirname.exclude_keys"] = (
+        f"hydra.job.config.override_dirname.exclude_keys=[{','.join(fixed_keys)}]"
+    )
+    plan = SweepPlan(study, study_file, profile, sweep_dir, overrides, list(hydra_lines.values()))
+    jobs = BasicSweeper.split_arguments(parsed, None)[0]
+    plan.run_names = [
+        get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in jobs
+    ]
+    validate_jobs(jobs, plan.hydra_overrides, config_dirs)
+    return plan
+
+
+def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
+    """The study folder: the user's hydra.sweep.dir, or outputs/<study> (outputs/<study>-<profile>)."""
+    line = hydra_lines.get("hydra.sweep.dir")
+    if line is None:
+        return Path("outputs") / (study if profile == "full" else f"{study}-{profile}")
+    path = Path(line.split("=", 1)[1])
+    if path.exists() and not path.is_dir():
+        raise ConfigError(f"hydra.sweep.dir={path}: is a file; give a folder (new or a study folder to resume)")
+    return path
+
+
+def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs: list[Path]) -> None:
+    """Compose and validate every job's config; the first problem is a ConfigError naming its key."""
+    base = [f"hydra.searchpath=[{','.join(f'file://{d.resolve()}' for d in config_dirs)}]"] if config_dirs else []
+    base += hydra_overrides
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        loader = GlobalHydra.instance().config_loader()
+        composer = JobComposer(
+            compose_groups=lambda groups: compose("config", overrides=base + groups),
+            group_exists=loader.repository.group_exists,
+        )
+        for job in jobs:
+            try:
+                cfg = composer.compose(job)
+            except MissingConfigException as exc:
+                raise ConfigError(_missing_config_message(exc)) from None
+            except (ConfigCompositionException, OmegaConfBaseException, HydraException) as exc:
+                raise ConfigError(_composition_message(exc, job, composer)) from None
+            validate_run_config(cfg)
+
+
+def _missing_config_message(exc: MissingConfigException) -> str:
+    """'unknown robot 'x'; allowed: ...' from Hydra's message about a missing config."""
+    text = str(exc)
+    for group in GROUPS:
+        if f"'{group}/" in text:
+            options = sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+            name = text.split(f"'{group}/", 1)[1].split("'", 1)[0]
+            return f"unknown {group} {name!r}; allowed: {', '.join(options)}"
+    return text.splitlines()[0]
+
+
+def _composition_message(exc: Exception, job: list[str], composer: JobComposer) -> str:
+    """One line for an override Hydra could not apply: an unknown key names the keys allowed there."""
+    text = str(exc)
+    for line in job:
+        key = line.split("=", 1)[0]
+        if f"'{key}'" in text and ("not in struct" in text or "Could not override" in text):
+            parent, _, _ = key.rpartition(".")
+            allowed = _keys_at(composer, job, parent)
+            return f"unknown key {key}; allowed keys{f' under {parent}' if parent else ''}: {allowed}"
+    return text.splitlines()[0]
+
+
+def _keys_at(composer: JobComposer, job: list[str], parent: str) -> str:
+    """The keys of the node at parent in the job's config composed without value overrides."""
+    groups = [line for line in job if composer.is_group_override(parse_override(line))]
+    node = OmegaConf.select(composer.compose(groups), parent) if parent else composer.compose(groups)
+    if node is None or not OmegaConf.is_dict(node):
+        return "none"
+    return ", ".join(str(k) for k in node if k != "_target_")

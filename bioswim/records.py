@@ -1,0 +1,82 @@
+"""Run records on disk: written atomically (a temporary file renamed), read back for resume and reports."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+RESULT = "result.json"
+METRICS = "metrics.csv"
+CONFIG = "config.yaml"
+STATUSES = ("ok", "failed", "diverged")
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write text to path so that readers see either the old file or the whole new one, never a part."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as handle:
+            handle.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def config_hash(config: dict[str, Any]) -> str:
+    """A short digest of a resolved run config: equal configs, equal hashes."""
+    canonical = json.dumps(config, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(canonical.encode()).hexdigest()[:16]
+
+
+def json_safe(value: Any) -> Any:
+    """Metrics as JSON: numpy scalars as Python numbers, non-finite floats as null."""
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [json_safe(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def write_result(run_dir: Path, result: dict[str, Any]) -> None:
+    """Write a run's result.json (the last record a run writes: its presence means the run ended)."""
+    write_atomic(run_dir / RESULT, json.dumps(json_safe(result), indent=1, sort_keys=True) + "\n")
+
+
+def read_result(run_dir: Path) -> dict[str, Any] | None:
+    """A run's result, or None when it has none or it cannot be read."""
+    try:
+        result = json.loads((run_dir / RESULT).read_text())
+    except (OSError, ValueError):
+        return None
+    return result if isinstance(result, dict) and result.get("status") in STATUSES else None
+
+
+def is_finished(run_dir: Path, digest: str) -> bool:
+    """True when the run ended `ok` with this config: a rerun may skip it."""
+    result = read_result(run_dir)
+    return result is not None and result["status"] == "ok" and result.get("config_hash") == digest
+
+
+def write_series(path: Path, columns: dict[str, np.ndarray]) -> None:
+    """Write equal-length columns as CSV, numbers at full precision."""
+    names = list(columns)
+    if not names:
+        write_atomic(path, "")
+        return
+    table = np.column_stack([np.asarray(columns[n], dtype=float) for n in names])
+    lines = [",".join(names)]
+    lines.extend(",".join(map(repr, row)) for row in table.tolist())
+    write_atomic(path, "\n".join(lines) + "\n")

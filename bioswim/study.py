@@ -1,0 +1,166 @@
+"""A study folder: gather the run records, aggregate them, check the claims, draw figures, write the report.
+
+Everything here is computed from the records on disk (`runs/*/result.json` and the study file copied into
+the folder), so `bioswim report PATH` rebuilds exactly what the end of a sweep wrote.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+
+from bioswim.analysis.claims import ClaimResult
+from bioswim.config import import_target
+from bioswim.errors import ConfigError
+from bioswim.plan import PLAN, STUDY_COPY
+from bioswim.records import json_safe, read_result, write_atomic
+from bioswim.study_spec import StudySpec, load_study
+
+SUMMARY = "summary.csv"
+CLAIMS = "claims.json"
+REPORT = "report.md"
+FIGURES = "figures"
+
+
+@dataclass
+class StudyOutcome:
+    """What a study folder holds after aggregation."""
+
+    spec: StudySpec
+    summary: pd.DataFrame
+    claims: list[dict[str, Any]]
+
+    def counts(self) -> dict[str, int]:
+        """Runs by status."""
+        return {str(k): int(v) for k, v in self.summary["status"].value_counts().sort_index().items()}
+
+    def all_ok(self) -> bool:
+        """True when every planned run finished `ok`."""
+        return bool((self.summary["status"] == "ok").all()) and not self.summary.empty
+
+
+def column_names(keys: list[str]) -> dict[str, str]:
+    """Summary column for each swept key: its last component (algo.frequency_hz → frequency_hz) when unique."""
+    leaves = [k.rsplit(".", 1)[-1] for k in keys]
+    return {k: (leaf if leaves.count(leaf) == 1 else k) for k, leaf in zip(keys, leaves, strict=True)}
+
+
+def collect(study_dir: Path) -> pd.DataFrame:
+    """One row per planned run: swept keys, seed, status, final metrics (tidy; sorted by the swept keys)."""
+    plan = json.loads((study_dir / PLAN).read_text())
+    rows = []
+    for name in plan["runs"]:
+        result = read_result(study_dir / "runs" / name)
+        if result is None:
+            params = {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in name.split(",") if "=" in item)}
+            rows.append({"params": params, "status": "missing", "metrics": {}, "error": "no result.json"})
+        else:
+            rows.append(result)
+    keys = sorted({k for row in rows for k in row.get("params", {})})
+    names = column_names(keys)
+    records = []
+    for row in rows:
+        record = {names[k]: row.get("params", {}).get(k) for k in keys if k != "seed"}
+        record["seed"] = row.get("seed", row.get("params", {}).get("seed"))
+        record["status"] = row["status"]
+        record.update(row.get("metrics") or {})
+        record["error"] = row.get("error", "")
+        records.append(record)
+    summary = pd.DataFrame.from_records(records)
+    sort_keys = [c for c in [*(names[k] for k in keys if k != "seed"), "seed"] if c in summary]
+    return summary.sort_values(sort_keys, kind="stable").reset_index(drop=True) if sort_keys else summary
+
+
+def check_claims(spec: StudySpec, summary: pd.DataFrame) -> list[dict[str, Any]]:
+    """Decide each claim of the study from the summary."""
+    claims = []
+    for claim in spec.claims:
+        result: ClaimResult = import_target(claim.check.target)(summary, **claim.check.kwargs())
+        claims.append(
+            {
+                "id": claim.id,
+                "text": claim.text,
+                "figure": claim.figure,
+                "expected": result.expected,
+                "measured": json_safe(result.measured),
+                "ok": bool(result.ok),
+            }
+        )
+    return claims
+
+
+def aggregate(study_dir: Path) -> StudyOutcome:
+    """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder."""
+    if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
+        raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
+    spec = load_study(study_dir / STUDY_COPY)
+    summary = collect(study_dir)
+    write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
+    claims = check_claims(spec, summary)
+    write_atomic(study_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
+    for figure in spec.figures:
+        import_target(figure.plot.target)(summary, study_dir / FIGURES / figure.file, **figure.plot.kwargs())
+    outcome = StudyOutcome(spec, summary, claims)
+    write_atomic(study_dir / REPORT, render_report(study_dir, outcome))
+    return outcome
+
+
+def repr_float(value: float) -> str:
+    """Floats in CSV at full precision, so that equal runs give byte-identical summaries."""
+    return repr(float(value))
+
+
+def render_report(study_dir: Path, outcome: StudyOutcome) -> str:
+    """report.md: what was run, the claims (paper vs measured, verdict), tables and figures."""
+    spec, plan = outcome.spec, json.loads((study_dir / PLAN).read_text())
+    counts = ", ".join(f"{n} {status}" for status, n in outcome.counts().items())
+    lines = [
+        f"# {spec.name}: {spec.description}",
+        "",
+        f"Paper: `{spec.paper}`, {spec.figure}. Profile: `{plan['profile']}`. Runs: {len(outcome.summary)} ({counts}).",
+        "",
+        f"Command: `{' '.join(plan['command'])}`",
+        "",
+        "## Claims",
+        "",
+        "| claim | paper | expected | measured | verdict |",
+        "|---|---|---|---|---|",
+    ]
+    for claim in outcome.claims:
+        verdict = "**holds**" if claim["ok"] else "**fails**"
+        lines.append(
+            f"| {claim['id']}: {claim['text']} | {claim['figure']} | {claim['expected']} | "
+            f"{format_measured(claim['measured'])} | {verdict} |"
+        )
+    for table_spec in spec.tables:
+        table = import_target(table_spec.target)(outcome.summary, **table_spec.kwargs())
+        lines += ["", f"## {table.attrs.get('title', 'Table')}", "", markdown_table(table)]
+    for figure in spec.figures:
+        lines += ["", f"## {figure.caption}", "", f"![{figure.caption}]({FIGURES}/{figure.file})"]
+    failed = outcome.summary[outcome.summary["status"] != "ok"]
+    if not failed.empty:
+        lines += ["", "## Runs that did not finish", "", markdown_table(failed)]
+    return "\n".join(lines) + "\n"
+
+
+def format_measured(measured: Any) -> str:
+    """A claim's measured value on one table line."""
+    if isinstance(measured, dict):
+        return "; ".join(f"{k}: {format_measured(v)}" for k, v in measured.items())
+    if isinstance(measured, float):
+        return f"{measured:.4g}" if math.isfinite(measured) else str(measured)
+    return str(measured)
+
+
+def markdown_table(frame: pd.DataFrame) -> str:
+    """A DataFrame as a Markdown table, numbers to 4 significant digits."""
+    cells = [[f"{v:.4g}" if isinstance(v, float) else str(v) for v in row] for row in frame.itertuples(index=False)]
+    header = "| " + " | ".join(map(str, frame.columns)) + " |"
+    rule = "|" + "---|" * len(frame.columns)
+    return "\n".join([header, rule, *("| " + " | ".join(row) + " |" for row in cells)])

@@ -1,0 +1,181 @@
+"""A study file (`studies/NAME.yaml`): one paper experiment, its sweep, its profiles and its claims."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from bioswim.config import STUDIES_DIR
+from bioswim.errors import ConfigError
+
+Scalar = str | int | float | bool
+
+
+class Strict(BaseModel):
+    """A config model that rejects unknown keys."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+class Callable_(Strict):
+    """A function named by `_target_` with its keyword arguments."""
+
+    model_config = ConfigDict(extra="allow", populate_by_name=True)
+    target: str = Field(alias="_target_")
+
+    def kwargs(self) -> dict[str, Any]:
+        """The keyword arguments given beside `_target_`."""
+        return dict(self.model_extra or {})
+
+
+class Claim(Strict):
+    """A claim of the paper and the check that decides it from the study's summary."""
+
+    id: str
+    text: str
+    figure: str
+    check: Callable_
+
+
+class Figure(Strict):
+    """A figure of the study: the file it is drawn to and the plot function that draws it."""
+
+    file: str
+    caption: str
+    plot: Callable_
+
+
+class Profile(Strict):
+    """What a profile changes: sweep keys it replaces, fixed overrides it adds, the seeds it runs."""
+
+    sweep: dict[str, list[Scalar]] = {}
+    overrides: dict[str, Scalar] = {}
+    seeds: list[int] | None = None
+    description: str = ""
+
+
+class StudySpec(Strict):
+    """One paper experiment: which robot, task and algo, what it sweeps, what it claims."""
+
+    name: str
+    paper: str
+    figure: str
+    description: str
+    robot: str
+    task: str
+    algo: str
+    overrides: dict[str, Scalar] = {}
+    sweep: dict[str, list[Scalar]] = {}
+    seeds: list[int] = [0]
+    profiles: dict[str, Profile] = {}
+    claims: list[Claim] = []
+    figures: list[Figure] = []
+    tables: list[Callable_] = []
+
+    @field_validator("sweep")
+    @classmethod
+    def _sweeps_have_values(cls, sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
+        for key, values in sweep.items():
+            if not values:
+                raise ValueError(f"sweep of {key} has no values; give at least one")
+        return sweep
+
+    @field_validator("seeds")
+    @classmethod
+    def _seeds_given(cls, seeds: list[int]) -> list[int]:
+        if not seeds or min(seeds) < 0:
+            raise ValueError("seeds must list at least one non-negative integer")
+        return seeds
+
+    def resolved(self, profile: str) -> StudySpec:
+        """This study as the given profile runs it (the `full` profile is the study itself)."""
+        if profile not in self.profiles:
+            return self
+        change = self.profiles[profile]
+        for key, values in change.sweep.items():
+            if not values:
+                raise ConfigError(f"study {self.name}: profiles.{profile}.sweep.{key} has no values")
+        return self.model_copy(
+            update={
+                "sweep": {**self.sweep, **change.sweep},
+                "overrides": {**self.overrides, **change.overrides},
+                "seeds": change.seeds if change.seeds is not None else self.seeds,
+            }
+        )
+
+    def sweep_overrides(self) -> dict[str, str]:
+        """The swept keys as Hydra sweep values (`key: "a,b,c"`), seed included."""
+        sweep = {key: ",".join(hydra_value(v) for v in values) for key, values in self.sweep.items()}
+        sweep["seed"] = ",".join(str(s) for s in self.seeds)
+        return sweep
+
+    def fixed_overrides(self) -> dict[str, str]:
+        """The study's config-group choices and fixed values as Hydra override values."""
+        fixed = {"robot": self.robot, "task": self.task, "algo": self.algo}
+        fixed.update({key: hydra_value(value) for key, value in self.overrides.items()})
+        return fixed
+
+
+def hydra_value(value: Scalar) -> str:
+    """A value written in Hydra's override grammar."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        return repr(value)
+    if re.fullmatch(r"[A-Za-z_][\w\-/.]*", value) and value not in ("true", "false", "null"):
+        return value
+    return "'" + value.replace("\\", "\\\\").replace("'", "\\'") + "'"
+
+
+def study_dirs(extra_dirs: list[Path]) -> list[Path]:
+    """Where studies are looked up: each user config dir's `studies/` (first), then bioswim's own."""
+    return [d / "studies" for d in extra_dirs] + [STUDIES_DIR]
+
+
+def find_study(name: str, extra_dirs: list[Path] = ()) -> Path:
+    """The file of a study given by name, or by path to a YAML file."""
+    as_path = Path(name)
+    if as_path.suffix in (".yaml", ".yml") and as_path.is_file():
+        return as_path
+    for folder in study_dirs(list(extra_dirs)):
+        candidate = folder / f"{name}.yaml"
+        if candidate.is_file():
+            return candidate
+    known = ", ".join(sorted(list_studies(list(extra_dirs)))) or "none"
+    raise ConfigError(f"unknown study {name!r}; allowed: {known}")
+
+
+def list_studies(extra_dirs: list[Path] = ()) -> dict[str, Path]:
+    """Every study found, by name (a user's study shadows bioswim's of the same name)."""
+    found: dict[str, Path] = {}
+    for folder in reversed(study_dirs(list(extra_dirs))):
+        for path in sorted(folder.glob("*.yaml")):
+            found[path.stem] = path
+    return dict(sorted(found.items()))
+
+
+def load_study(path: Path) -> StudySpec:
+    """Read and validate a study file."""
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"study file {path}: malformed YAML{where}: {problem}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"study file {path}: expected a mapping of study keys, got {type(data).__name__}")
+    data.setdefault("name", path.stem)
+    try:
+        return StudySpec.model_validate(data)
+    except ValidationError as exc:
+        error = exc.errors()[0]
+        key = ".".join(str(part) for part in error["loc"])
+        if error["type"] == "extra_forbidden":
+            allowed = ", ".join(StudySpec.model_fields)
+            raise ConfigError(f"study file {path}: unknown key {key}; allowed keys: {allowed}") from None
+        raise ConfigError(f"study file {path}: {key}: {error['msg']}") from None

@@ -1,0 +1,1 @@
+"""Tasks: Gymnasium environments (observation, action, reward, termination) on top of a robot."""

@@ -1,0 +1,2 @@
+# Paper scale: the study's own sweep, seeds and budgets.
+name: full  # the profile's name; a study's `profiles.<name>` section changes the sweep for it

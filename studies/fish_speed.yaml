@@ -1,0 +1,71 @@
+# Seed 001, Fig. 5: open-loop square, sine and triangle commands swept over frequency and amplitude on the
+# ODE fish swimming against a 60 mm/s flow. The paper: the square wave is fastest at (nearly) every
+# frequency, and there is a best frequency.
+paper: 001_13bf22cc4fc1e7fe.txt
+figure: Fig. 5
+description: Square, sine and triangle servo commands × frequency × amplitude on the fish ODE
+robot: fish_ode
+task: swim_speed
+algo: waveform
+overrides:
+  task.episode_s: 40.0  # long enough to settle; mean speed over the last 20 s
+  task.transient_s: 20.0
+sweep:
+  algo.waveform: [square, sine, triangle]
+  algo.frequency_hz: [0.1, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.6, 2.8,
+                      3.0, 3.2, 3.4, 3.6, 3.8, 4.0, 4.2, 4.4, 4.6, 4.8, 5.0]
+  task.amplitude_deg: [20, 30, 40, 60]
+seeds: [0]  # the ODE and the waves are deterministic: one seed
+profiles:
+  smoke:
+    description: three frequencies at one amplitude, 10 s episodes
+    sweep:
+      algo.frequency_hz: [0.4, 1.4, 3.0]
+      task.amplitude_deg: [40]
+    overrides:
+      task.episode_s: 10.0
+      task.transient_s: 5.0
+claims:
+  - id: square_fastest
+    text: The square wave gives the highest mean speed at ≥ 90% of the swept frequencies, for every amplitude
+    figure: Fig. 5
+    check:
+      _target_: bioswim.analysis.claims.wins_at_fraction
+      metric: mean_speed
+      contender: {waveform: square}
+      over: frequency_hz
+      by: [amplitude_deg]
+      min_fraction: 0.9
+  - id: interior_best_frequency
+    text: Every waveform has a best frequency strictly inside the swept range, at every amplitude
+    figure: Fig. 5
+    check:
+      _target_: bioswim.analysis.claims.interior_optimum
+      metric: mean_speed
+      over: frequency_hz
+      by: [waveform, amplitude_deg]
+  - id: best_frequency_reported
+    text: The best frequency of each waveform, per amplitude, is found by the sweep (table in the report)
+    figure: Fig. 5
+    check:
+      _target_: bioswim.analysis.claims.optimum_found
+      metric: mean_speed
+      over: frequency_hz
+      by: [waveform, amplitude_deg]
+figures:
+  - file: speed_vs_frequency.png
+    caption: Mean speed against command frequency, one line per waveform, one panel per amplitude Φ (Fig. 5)
+    plot:
+      _target_: bioswim.analysis.plots.metric_vs_sweep
+      x: frequency_hz
+      y: mean_speed
+      hue: waveform
+      panel: amplitude_deg
+      xlabel: command frequency (Hz)
+      ylabel: mean speed after the transient (m/s)
+tables:
+  - _target_: bioswim.analysis.tables.optimum_table
+    title: Best frequency (Hz) and the speed there (m/s), per waveform and amplitude
+    metric: mean_speed
+    over: frequency_hz
+    by: [waveform, amplitude_deg]

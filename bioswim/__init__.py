@@ -3,7 +3,13 @@
 Importing bioswim registers its Gymnasium environments (ids `bioswim/...`).
 """
 
+import warnings
+
 from bioswim.tasks.registry import register_envs
+
+# conf/hydra/launcher/joblib.yaml documents the joblib launcher's options under the plugin's own name, which
+# Hydra merges with the plugin's schema (the intended typed check) and warns about on every load.
+warnings.filterwarnings("ignore", message=r"\n?'hydra/launcher/\w+' is validated against ConfigStore schema")
 
 __version__ = "0.1.0"
 

@@ -37,6 +37,7 @@ class SweepPlan:
     sweep_dir: Path
     overrides: list[str]  # task overrides in Hydra's grammar, sweeps included
     hydra_overrides: list[str]  # hydra.* overrides
+    swept_keys: list[str] = field(default_factory=list)  # the keys that name the runs, in the study's order
     run_names: list[str] = field(default_factory=list)  # runs/<name> of every job, in launch order
 
     def hydra_argv(self) -> list[str]:
@@ -47,7 +48,13 @@ class SweepPlan:
         """Record the plan in the study folder: the study file as run, the command and the runs expected."""
         self.sweep_dir.mkdir(parents=True, exist_ok=True)
         write_atomic(self.sweep_dir / STUDY_COPY, self.study_file.read_text())
-        plan = {"study": self.study.name, "profile": self.profile, "command": command, "runs": self.run_names}
+        plan = {
+            "study": self.study.name,
+            "profile": self.profile,
+            "command": command,
+            "keys": self.swept_keys,
+            "runs": self.run_names,
+        }
         write_atomic(self.sweep_dir / PLAN, json.dumps(plan, indent=1) + "\n")
 
 
@@ -103,6 +110,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
         f"hydra.job.config.override_dirname.exclude_keys=[{','.join(fixed_keys)}]"
     )
     plan = SweepPlan(study, study_file, profile, sweep_dir, overrides, list(hydra_lines.values()))
+    plan.swept_keys = [o.get_key_element() for o in parsed if o.get_key_element() in swept]
     jobs = BasicSweeper.split_arguments(parsed, None)[0]
     plan.run_names = [
         get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in jobs

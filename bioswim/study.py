@@ -62,7 +62,8 @@ def collect(study_dir: Path) -> pd.DataFrame:
             rows.append({"params": params, "status": "missing", "metrics": {}, "error": "no result.json"})
         else:
             rows.append(result)
-    keys = sorted({k for row in rows for k in row.get("params", {})})
+    found = {k for row in rows for k in row.get("params", {})}
+    keys = [k for k in plan.get("keys", []) if k in found] + sorted(found - set(plan.get("keys", [])))
     names = column_names(keys)
     records = []
     for row in rows:
@@ -99,7 +100,7 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder."""
     if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
         raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
-    spec = load_study(study_dir / STUDY_COPY)
+    spec = load_study(study_dir / STUDY_COPY, name=json.loads((study_dir / PLAN).read_text())["study"])
     summary = collect(study_dir)
     write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)

@@ -158,8 +158,8 @@ def list_studies(extra_dirs: list[Path] = ()) -> dict[str, Path]:
     return dict(sorted(found.items()))
 
 
-def load_study(path: Path) -> StudySpec:
-    """Read and validate a study file."""
+def load_study(path: Path, name: str | None = None) -> StudySpec:
+    """Read and validate a study file; its name is the file's stem unless given."""
     try:
         data = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:
@@ -169,7 +169,7 @@ def load_study(path: Path) -> StudySpec:
         raise ConfigError(f"study file {path}: malformed YAML{where}: {problem}") from None
     if not isinstance(data, dict):
         raise ConfigError(f"study file {path}: expected a mapping of study keys, got {type(data).__name__}")
-    data.setdefault("name", path.stem)
+    data.setdefault("name", name or path.stem)
     try:
         return StudySpec.model_validate(data)
     except ValidationError as exc:

@@ -103,12 +103,17 @@ class FishODE:
     def reset(self, rng: np.random.Generator | None = None) -> None:
         """Put the fish at rest at x = 0 with the fin straight (the model has no randomness)."""
         del rng
-        self._servo = 0.0
-        self._fin = 0.0
-        self._fin_rate = 0.0
-        self._position = 0.0
-        self._speed = 0.0
-        self._thrust = 0.0
+        self.set_state()
+
+    def set_state(
+        self, servo_rad: float = 0.0, fin_rad: float = 0.0, fin_rate_rad_s: float = 0.0, speed_m_s: float = 0.0
+    ) -> None:
+        """Place the fish in a given state at x = 0 (an initial condition)."""
+        self._servo, self._fin, self._fin_rate = servo_rad, fin_rad, fin_rate_rad_s
+        self._position, self._speed = 0.0, speed_m_s
+        c = self.coefficients
+        fin_accel = -c.fin_damping * fin_rate_rad_s - c.fin_stiffness * (fin_rad - c.fin_gain * servo_rad)
+        self._thrust = -c.thrust_over_mass * fin_accel * fin_rad
 
     def step(self, command_rad: float, nstep: int = 1) -> None:
         """Hold the servo command φc (clipped to the servo's range) for nstep integration steps."""

@@ -1,0 +1,80 @@
+"""Every registered bioswim environment: spec conformance, determinism and the task's reward."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import bioswim  # noqa: F401
+from bioswim.tasks.registry import ENVS
+
+ENV_IDS = sorted(ENVS)
+
+
+def rollout(env, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    observation, _ = env.reset(seed=seed)
+    observations, rewards = [observation], []
+    for _ in range(steps):
+        observation, reward, _, _, _ = env.step(rng.uniform(-1, 1, (1,)).astype(np.float32))
+        observations.append(observation)
+        rewards.append(reward)
+    return np.array(observations), np.array(rewards)
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_env_passes_gymnasium_and_sb3_checkers(env_id):
+    gym_check_env(gym.make(env_id).unwrapped, skip_render_check=True)
+    sb3_check_env(gym.make(env_id), warn=False)
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_env_is_deterministic(env_id):
+    first = rollout(gym.make(env_id), seed=3, steps=200)
+    second = rollout(gym.make(env_id), seed=3, steps=200)
+    for a, b in zip(first, second, strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_env_observations_stay_in_their_space(env_id):
+    env = gym.make(env_id)
+    observations, _ = rollout(env, seed=0, steps=100)
+    assert all(env.observation_space.contains(o) for o in observations)
+
+
+def test_fish_speed_reward_is_the_speed_over_the_last_second():
+    env = gym.make("bioswim/FishSpeed-v0", episode_s=4.0, transient_s=1.0).unwrapped
+    env.reset(seed=0)
+    positions, rewards = [0.0], []
+    for i in range(200):
+        _, reward, terminated, truncated, _ = env.step(np.array([1.0 if (i // 18) % 2 else -1.0], dtype=np.float32))
+        positions.append(env.robot.position())
+        rewards.append(reward)
+        assert not terminated
+        assert truncated == (i == 199)
+    window = 50  # 1 s of 20 ms steps
+    for i in (10, 49, 120, 199):
+        start = max(0, i + 1 - window)
+        expected = (positions[i + 1] - positions[start]) / ((i + 1 - start) * 0.02)
+        assert rewards[i] == pytest.approx(expected, rel=1e-9, abs=1e-12)
+
+
+def test_fish_speed_vector_env_matches_the_single_env():
+    vector = gym.make_vec("bioswim/FishSpeed-v0", num_envs=3, vectorization_mode="vector_entry_point", episode_s=2.0)
+    single = gym.make("bioswim/FishSpeed-v0", episode_s=2.0).unwrapped
+    vector.reset(seed=0)
+    single.reset(seed=0)
+    actions = np.sign(np.sin(0.25 * np.arange(101)))
+    for step, a in enumerate(actions):
+        batch = np.array([[a], [-a], [0.5 * a]], dtype=np.float32)
+        v_obs, v_rew, _, v_trunc, _ = vector.step(batch)
+        s_obs, s_rew, _, s_trunc, _ = single.step(batch[0])
+        if step < 100:
+            np.testing.assert_allclose(v_obs[0], s_obs, rtol=1e-6)
+            assert v_rew[0] == pytest.approx(s_rew, rel=1e-9, abs=1e-12)
+            assert bool(v_trunc[0]) == s_trunc
+        else:  # the step after the episode's end resets every env
+            assert not v_trunc.any()
+            np.testing.assert_array_equal(v_obs, 0.0)

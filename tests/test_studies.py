@@ -1,0 +1,193 @@
+"""Every study composes and runs at smoke scale through the CLI; the study-folder contracts hold."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from bioswim.cli import main
+from bioswim.plan import plan_sweep
+from bioswim.study_spec import list_studies, load_study
+
+STUDIES = sorted(list_studies())
+REQUIRED_CLAIM_KEYS = {"id", "text", "figure", "expected", "measured", "ok"}
+
+
+def run_cli(*args: str) -> int:
+    return main(list(args))
+
+
+@pytest.mark.parametrize("study", STUDIES)
+@pytest.mark.parametrize("profile", ["full", "smoke"])
+def test_every_study_composes_and_validates(study, profile):
+    plan = plan_sweep([f"study={study}", f"profile={profile}"], [])
+    assert plan.run_names
+    assert len(set(plan.run_names)) == len(plan.run_names)
+
+
+@pytest.mark.parametrize("study", STUDIES)
+def test_every_study_runs_at_smoke_scale(study, tmp_path):
+    folder = tmp_path / study
+    assert run_cli("run", f"study={study}", "profile=smoke", f"hydra.sweep.dir={folder}") == 0
+    spec = load_study(list_studies()[study])
+    summary = pd.read_csv(folder / "summary.csv")
+    assert len(summary) == len(json.loads((folder / "sweep.json").read_text())["runs"])
+    assert (summary["status"] == "ok").all()
+    assert {"seed", "status"} <= set(summary.columns)
+    claims = json.loads((folder / "claims.json").read_text())
+    assert [c["id"] for c in claims] == [c.id for c in spec.claims]
+    assert all(set(c) >= REQUIRED_CLAIM_KEYS and isinstance(c["ok"], bool) for c in claims)
+    for figure in spec.figures:
+        assert (folder / "figures" / figure.file).stat().st_size > 0
+    report = (folder / "report.md").read_text()
+    assert all(c.id in report for c in spec.claims)
+    for run_dir in (folder / "runs").iterdir():
+        assert {"result.json", "metrics.csv", "config.yaml"} <= {p.name for p in run_dir.iterdir()}
+
+
+def test_fish_speed_summary_has_the_issue_columns(tmp_path):
+    assert run_cli("run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path}") == 0
+    summary = pd.read_csv(tmp_path / "summary.csv")
+    columns = {"waveform", "frequency_hz", "amplitude_deg", "seed", "status", "mean_speed", "bang_bang_fraction"}
+    assert columns <= set(summary.columns)
+    square = summary[summary["waveform"] == "square"]
+    assert (square["bang_bang_fraction"] == 1.0).all()
+    metrics = pd.read_csv(next((tmp_path / "runs").iterdir()) / "metrics.csv")
+    assert {"t_s", "command_deg", "position", "forward_speed", "fin_angle"} <= set(metrics.columns)
+
+
+def test_report_rebuilds_the_same_files_from_the_records(tmp_path):
+    assert run_cli("run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path}") == 0
+    before = {name: (tmp_path / name).read_bytes() for name in ("summary.csv", "claims.json", "report.md")}
+    for name in before:
+        (tmp_path / name).unlink()
+    (tmp_path / "figures" / "speed_vs_frequency.png").unlink()
+    assert run_cli("report", str(tmp_path)) == 0
+    assert {name: (tmp_path / name).read_bytes() for name in before} == before
+    assert (tmp_path / "figures" / "speed_vs_frequency.png").exists()
+
+
+def test_report_of_a_folder_that_is_not_a_study_is_bad_input(tmp_path, capsys):
+    assert run_cli("report", str(tmp_path)) == 2
+    assert capsys.readouterr().err.startswith("bioswim: error:")
+
+
+def test_same_config_and_seed_give_the_same_summary(tmp_path):
+    for name in ("a", "b"):
+        assert run_cli("run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path / name}") == 0
+    assert (tmp_path / "a" / "summary.csv").read_bytes() == (tmp_path / "b" / "summary.csv").read_bytes()
+
+
+def test_joblib_launcher_gives_the_same_summary_as_sequential_runs(tmp_path):
+    common = ["study=fish_speed", "profile=smoke", "algo.frequency_hz=0.5,1.0,2.0,4.0"]
+    assert run_cli("run", *common, f"hydra.sweep.dir={tmp_path / 'sequential'}") == 0
+    parallel = ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path / 'joblib'}"]
+    assert run_cli("run", *common, *parallel) == 0
+    sequential = (tmp_path / "sequential" / "summary.csv").read_bytes()
+    assert (tmp_path / "joblib" / "summary.csv").read_bytes() == sequential
+
+
+def test_rerun_skips_finished_runs(tmp_path):
+    args = ["run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path}"]
+    assert run_cli(*args) == 0
+    results = sorted((tmp_path / "runs").glob("*/result.json"))
+    stamps = [p.stat().st_mtime_ns for p in results]
+    assert run_cli(*args) == 0
+    assert [p.stat().st_mtime_ns for p in results] == stamps
+    # a changed config is not the same run: it is rerun
+    assert run_cli(*args, "task.reward_window_s=0.5") == 0
+    assert all(p.stat().st_mtime_ns != s for p, s in zip(results, stamps, strict=True))
+
+
+def test_killed_study_resumes_to_the_same_summary(tmp_path):
+    sweep = [
+        "study=fish_speed",
+        "profile=smoke",
+        "task.episode_s=100",
+        "algo.frequency_hz=" + ",".join(f"{0.2 * i:.1f}" for i in range(1, 31)),
+    ]
+    assert run_cli("run", *sweep, f"hydra.sweep.dir={tmp_path / 'whole'}") == 0
+
+    killed = tmp_path / "killed"
+    command = [sys.executable, "-m", "bioswim.cli", "run", *sweep, f"hydra.sweep.dir={killed}"]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while len(list(killed.glob("runs/*/result.json"))) < 10 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    finished = len(list(killed.glob("runs/*/result.json")))
+    assert 10 <= finished < 90, "the kill should land part-way through the sweep"
+    assert not (killed / "summary.csv").exists()
+
+    assert run_cli("run", *sweep, f"hydra.sweep.dir={killed}") == 0
+    assert (killed / "summary.csv").read_bytes() == (tmp_path / "whole" / "summary.csv").read_bytes()
+
+
+def test_a_diverging_run_is_recorded_and_the_study_goes_on(tmp_path):
+    args = ["study=fish_speed", "profile=smoke", "robot.speed_bound_m_s=5", "robot.thrust_coefficient=0.0129,1000"]
+    assert run_cli("run", *args, f"hydra.sweep.dir={tmp_path}") == 1
+    summary = pd.read_csv(tmp_path / "summary.csv")
+    assert set(summary["status"]) == {"ok", "diverged"}
+    diverged = summary[summary["status"] == "diverged"]
+    assert (diverged["thrust_coefficient"] == 1000).all()
+    assert diverged["error"].str.contains("bound").all()
+    assert (tmp_path / "report.md").exists()
+
+
+def write_user_folder(root: Path, algo_yaml: str) -> Path:
+    """A user's config folder with an algo entry and a copy of fish_speed that uses it."""
+    (root / "algo").mkdir(parents=True)
+    (root / "algo" / "mine.yaml").write_text(algo_yaml)
+    (root / "studies").mkdir()
+    study = (Path(__file__).parents[1] / "studies" / "fish_speed.yaml").read_text()
+    (root / "studies" / "my_speed.yaml").write_text(study.replace("algo: waveform", "algo: mine"))
+    return root
+
+
+def test_a_user_folder_adds_studies_and_algos(tmp_path):
+    algo = "_target_: bioswim.control.waveform.Waveform\nwaveform: sine\nfrequency_hz: 1.0\n"
+    user = write_user_folder(tmp_path / "mine", algo)
+    folder = tmp_path / "out"
+    code = run_cli("run", "--config-dir", str(user), "study=my_speed", "profile=smoke", f"hydra.sweep.dir={folder}")
+    assert code == 0
+    assert json.loads((folder / "sweep.json").read_text())["study"] == "my_speed"
+    assert "my_speed" in (folder / "report.md").read_text()
+
+
+def test_a_run_that_raises_is_failed_with_its_error_and_the_others_finish(tmp_path, monkeypatch):
+    (tmp_path / "flaky_algo.py").write_text(
+        "from bioswim.control.waveform import Waveform\n"
+        "class Flaky(Waveform):\n"
+        "    def execute(self, task, seed, run_dir):\n"
+        "        if self.frequency_hz > 1.0:\n"
+        "            raise RuntimeError('boom at ' + str(self.frequency_hz))\n"
+        "        return super().execute(task, seed, run_dir)\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    user = write_user_folder(tmp_path / "mine", "_target_: flaky_algo.Flaky\nwaveform: square\nfrequency_hz: 1.0\n")
+    folder = tmp_path / "out"
+    code = run_cli("run", "--config-dir", str(user), "study=my_speed", "profile=smoke", f"hydra.sweep.dir={folder}")
+    assert code == 1
+    summary = pd.read_csv(folder / "summary.csv")
+    failed = summary[summary["status"] == "failed"]
+    assert set(failed["frequency_hz"]) == {1.4, 3.0}
+    assert failed["error"].str.startswith("RuntimeError: boom at").all()
+    assert (summary[summary["frequency_hz"] < 1.0]["status"] == "ok").all()
+    run = folder / "runs" / "algo.frequency_hz=3.0,algo.waveform=square,seed=0,task.amplitude_deg=40"
+    assert "Traceback" in (run / "error.log").read_text()
+
+
+def test_list_names_every_study_with_its_paper_and_figure(capsys):
+    assert run_cli("list") == 0
+    out = capsys.readouterr().out
+    for name, path in list_studies().items():
+        spec = load_study(path)
+        line = next(line for line in out.splitlines() if line.startswith(name))
+        assert spec.paper in line and spec.figure in line and spec.description in line

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 from pydantic import BaseModel, ConfigDict, ValidationError, create_model
 
 from bioswim.errors import ConfigError
@@ -48,9 +49,8 @@ def schema_of(target: str) -> type[BaseModel]:
         annotation = Any if parameter.annotation is inspect.Parameter.empty else parameter.annotation
         default = ... if parameter.default is inspect.Parameter.empty else parameter.default
         fields[name] = (annotation, default)
-    return create_model(
-        f"{obj.__name__}Config", __config__=ConfigDict(extra="forbid", arbitrary_types_allowed=True), **fields
-    )
+    config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, arbitrary_types_allowed=True)
+    return create_model(f"{obj.__name__}Config", __config__=config, **fields)
 
 
 def allowed_keys(target: str) -> list[str]:
@@ -80,12 +80,18 @@ def describe_validation_error(section: str, target: str, exc: ValidationError) -
     message = error["msg"]
     if error["type"] in ("float_parsing", "int_parsing", "float_type", "int_type"):
         message = "expected a number"
+    elif error["type"] == "finite_number":
+        message = "expected a finite number"
     return f"{key}={error['input']!r}: {message}"
 
 
 def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
     """Validate a composed run config: each component, the seed, and the checks across components."""
-    container = OmegaConf.to_container(cfg, resolve=True)
+    try:
+        container = OmegaConf.to_container(cfg, resolve=True)
+    except OmegaConfBaseException as exc:
+        key = getattr(exc, "full_key", None) or "config"
+        raise ConfigError(f"{key}: {str(exc).splitlines()[0]}") from None
     assert isinstance(container, dict)
     seed = container.get("seed")
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:

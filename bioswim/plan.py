@@ -20,7 +20,7 @@ from bioswim.compose import JobComposer, parse_all, parse_override
 from bioswim.config import CONF_DIR, validate_run_config
 from bioswim.errors import ConfigError
 from bioswim.records import write_atomic
-from bioswim.study_spec import StudySpec, find_study, load_study
+from bioswim.study_spec import StudySpec, find_study, hydra_value, load_study
 
 PLAN = "sweep.json"
 STUDY_COPY = "study.yaml"
@@ -46,7 +46,10 @@ class SweepPlan:
 
     def write(self, command: list[str]) -> None:
         """Record the plan in the study folder: the study file as run, the command and the runs expected."""
-        self.sweep_dir.mkdir(parents=True, exist_ok=True)
+        try:
+            self.sweep_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ConfigError(f"hydra.sweep.dir={self.sweep_dir}: cannot create the folder: {exc.strerror}") from None
         write_atomic(self.sweep_dir / STUDY_COPY, self.study_file.read_text())
         plan = {
             "study": self.study.name,
@@ -91,26 +94,26 @@ def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
     lines.update({key: f"{key}={value}" for key, value in study.sweep_overrides().items()})
     hydra_lines: dict[str, str] = {}
     for override in user:
-        key = override.get_key_element()
+        key = override.key_or_group
         if override.is_hydra_override():
             hydra_lines[key] = override.input_line
         elif key not in ("study", "profile"):
             lines[key] = override.input_line
     overrides = list(lines.values())
     parsed = parse_overrides(overrides)
-    swept = set(study.sweep_overrides()) | {o.get_key_element() for o in parsed if o.is_sweep_override()}
+    swept = set(study.sweep_overrides()) | {o.key_or_group for o in parsed if o.is_sweep_override()}
     for o in parsed:
         if o.is_sweep_override() and not list(o.sweep_string_iterator()):
-            raise ConfigError(f"{o.get_key_element()}: the sweep has no values; give at least one")
-    fixed_keys = [o.get_key_element() for o in parsed if o.get_key_element() not in swept]
+            raise ConfigError(f"{o.key_or_group}: the sweep has no values; give at least one")
+    fixed_keys = [o.key_or_group for o in parsed if o.key_or_group not in swept]
 
     sweep_dir = _sweep_dir(hydra_lines, spec.name, profile)
     hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={sweep_dir}"
     hydra_lines["hydra.job.config.override_dirname.exclude_keys"] = (
-        f"hydra.job.config.override_dirname.exclude_keys=[{','.join(fixed_keys)}]"
+        f"hydra.job.config.override_dirname.exclude_keys=[{','.join(map(hydra_value, fixed_keys))}]"
     )
     plan = SweepPlan(study, study_file, profile, sweep_dir, overrides, list(hydra_lines.values()))
-    plan.swept_keys = [o.get_key_element() for o in parsed if o.get_key_element() in swept]
+    plan.swept_keys = [o.key_or_group for o in parsed if o.key_or_group in swept]
     jobs = BasicSweeper.split_arguments(parsed, None)[0]
     plan.run_names = [
         get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in jobs
@@ -125,8 +128,13 @@ def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
     if line is None:
         return Path("outputs") / (study if profile == "full" else f"{study}-{profile}")
     path = Path(line.split("=", 1)[1])
-    if path.exists() and not path.is_dir():
-        raise ConfigError(f"hydra.sweep.dir={path}: is a file; give a folder (new or a study folder to resume)")
+    for existing in (path, *path.parents):
+        if existing.exists():
+            if not existing.is_dir():
+                raise ConfigError(
+                    f"hydra.sweep.dir={path}: {existing} is a file; give a folder (new, or a study folder to resume)"
+                )
+            break
     return path
 
 

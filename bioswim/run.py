@@ -75,11 +75,11 @@ def execute_run(cfg: DictConfig) -> str:
 
 def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, float], dict[str, np.ndarray]]:
     """Validate, seed, build robot, task and algo with `instantiate`, and let the algo act on the task."""
-    validate_run_config(cfg)
+    params = validate_run_config(cfg)  # built from the validated values, so types are the schema's
     for section in ("robot", "task", "algo"):
         import_target(cfg[section]["_target_"])  # import first, so torch (if used) is seeded below
     seed_everything(int(cfg.seed))
-    robot = instantiate(cfg.robot)
-    task = instantiate(cfg.task, robot=robot)
-    algo = instantiate(cfg.algo)
+    robot = instantiate(cfg.robot, **params["robot"])
+    task = instantiate(cfg.task, robot=robot, **params["task"])
+    algo = instantiate(cfg.algo, **params["algo"])
     return algo.execute(task, seed=int(cfg.seed), run_dir=run_dir)

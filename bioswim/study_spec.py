@@ -13,6 +13,7 @@ from bioswim.config import STUDIES_DIR
 from bioswim.errors import ConfigError
 
 Scalar = str | int | float | bool
+HYDRA_WORDS = {"true", "false", "null", "inf", "nan", "+inf", "-inf"}  # words Hydra reads as other types
 
 
 class Strict(BaseModel):
@@ -82,6 +83,8 @@ class StudySpec(Strict):
         for key, values in sweep.items():
             if not values:
                 raise ValueError(f"sweep of {key} has no values; give at least one")
+        if "seed" in sweep:
+            raise ValueError("seeds are given as `seeds: [...]`, not in the sweep")
         return sweep
 
     @field_validator("seeds")
@@ -126,9 +129,11 @@ def hydra_value(value: Scalar) -> str:
         return "true" if value else "false"
     if isinstance(value, int | float):
         return repr(value)
-    if re.fullmatch(r"[A-Za-z_][\w\-/.]*", value) and value not in ("true", "false", "null"):
+    if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_\-/.]*", value) and value.lower() not in HYDRA_WORDS:
         return value
-    return "'" + value.replace("\\", "\\\\").replace("'", "\\'") + "'"
+    # in Hydra's quoted strings a backslash escapes only a quote or another backslash before a quote
+    escaped = re.sub(r"(\\+)(?='|$)", lambda m: m.group(1) * 2, value).replace("'", "\\'")
+    return f"'{escaped}'"
 
 
 def study_dirs(extra_dirs: list[Path]) -> list[Path]:

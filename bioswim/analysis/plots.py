@@ -39,7 +39,8 @@ def metric_vs_sweep(
         ax.set_xlabel(xlabel or x)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel(ylabel or y)
-    axes[0][-1].legend(title=hue, fontsize=8)
+    if axes[0][-1].get_legend_handles_labels()[0]:
+        axes[0][-1].legend(title=hue, fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)

@@ -43,7 +43,10 @@ class SwimSpeed(gym.Env):
         self.reward_window_steps = max(1, round(reward_window_s / control_dt_s))
         self.record_every = max(1, round(record_interval_s / control_dt_s))
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
-        self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(4,), dtype=np.float32)
+        # bounds the state cannot leave without diverging: x, x' within the speed bound, α within ±π
+        speed = robot.speed_bound_m_s
+        high = np.array([speed * episode_s, speed, np.pi, 1e3], dtype=np.float32)
+        self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
         self._positions = np.zeros(self.reward_window_steps)
         self._steps = 0
 

@@ -1,0 +1,155 @@
+"""Bad input to `bioswim run` (DESIGN.md, "Exit codes and errors").
+
+Exit code 2, one `bioswim: error:` line naming the key and what is allowed, no traceback, nothing written.
+Each case runs the real console script in a subprocess.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+STUDY_FILE = REPO / "studies" / "fish_speed.yaml"
+PREFIX = "bioswim: error:"
+
+
+def run_bioswim(tmp_path: Path, *args: str, sweep_dir: Path | None = None) -> subprocess.CompletedProcess[str]:
+    """`bioswim run ARGS profile=smoke hydra.sweep.dir=...` in tmp_path, as a subprocess."""
+    sweep_dir = tmp_path / "study" if sweep_dir is None else sweep_dir
+    command = [sys.executable, "-m", "bioswim.cli", "run", *args, "profile=smoke", f"hydra.sweep.dir={sweep_dir}"]
+    return subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=60)
+
+
+def snapshot(folder: Path) -> dict[str, bytes]:
+    """Every file under folder with its content, to show that a command wrote nothing."""
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def assert_bad_input(result: subprocess.CompletedProcess[str], tmp_path: Path, *expected: str) -> str:
+    """The contract for bad input; returns the error line."""
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    line = lines[0] if lines else ""
+    problems = [
+        *(["a traceback on stderr"] if "Traceback" in result.stderr else []),
+        *([f"exit code {result.returncode}, not 2"] if result.returncode != 2 else []),
+        *([f"{len(lines)} non-empty lines on stderr, not 1"] if len(lines) != 1 else []),
+        *([f"the error line does not start with {PREFIX!r}"] if not line.startswith(PREFIX) else []),
+        *(f"{text!r} missing from the error line" for text in expected if text not in line),
+        *(["the study folder was created"] if (tmp_path / "study").exists() else []),
+    ]
+    if problems:
+        pytest.fail(
+            "; ".join(problems) + f"\nstdout:\n{result.stdout[-2000:]}\nstderr:\n{result.stderr[-3000:]}",
+            pytrace=False,
+        )
+    return line
+
+
+def write_study(tmp_path: Path, name: str, text: str) -> Path:
+    """A study file of the user's, in <tmp_path>/cfg/studies/NAME.yaml."""
+    path = tmp_path / "cfg" / "studies" / f"{name}.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    return path
+
+
+OVERRIDE_CASES = {
+    "unknown_study": (["study=nope"], ["study", "nope", "fish_speed"]),
+    "unknown_robot": (["study=fish_speed", "robot=nope"], ["robot", "nope", "fish_ode"]),
+    "unknown_task": (["study=fish_speed", "task=nope"], ["task", "nope", "swim_speed"]),
+    "unknown_algo": (["study=fish_speed", "algo=nope"], ["algo", "nope", "waveform"]),
+    "unknown_key": (
+        ["study=fish_speed", "algo.nope=1"],
+        ["unknown key", "algo.nope", "frequency_hz", "waveform", "phase_deg"],
+    ),
+    "zero_frequency": (["study=fish_speed", "algo.frequency_hz=0"], ["algo.frequency_hz", "greater than 0"]),
+    "negative_frequency": (["study=fish_speed", "algo.frequency_hz=-1"], ["algo.frequency_hz", "greater than 0"]),
+    "negative_frequency_in_sweep": (
+        ["study=fish_speed", "algo.frequency_hz=1,-2"],
+        ["algo.frequency_hz", "-2", "greater than 0"],
+    ),
+    "amplitude_beyond_servo": (
+        ["study=fish_speed", "task.amplitude_deg=75"],
+        ["task.amplitude_deg", "75", "(0, 60]", "robot.command_limit_deg"],
+    ),
+    "non_numeric_frequency": (
+        ["study=fish_speed", "algo.frequency_hz=abc"],
+        ["algo.frequency_hz", "abc", "expected a number"],
+    ),
+    "quoted_number": (["study=fish_speed", "algo.frequency_hz='2'"], ["algo.frequency_hz", "expected a number"]),
+    "boolean_for_a_number": (
+        ["study=fish_speed", "algo.frequency_hz=true"],
+        ["algo.frequency_hz", "expected a number"],
+    ),
+    "non_finite_frequency": (["study=fish_speed", "algo.frequency_hz=inf"], ["algo.frequency_hz", "finite"]),
+    "unknown_waveform": (
+        ["study=fish_speed", "algo.waveform=zigzag"],
+        ["algo.waveform", "zigzag", "square", "sine", "triangle"],
+    ),
+    "negative_seed": (["study=fish_speed", "seed=-1"], ["seed", "-1", "non-negative"]),
+}
+
+
+@pytest.mark.parametrize(("args", "expected"), OVERRIDE_CASES.values(), ids=OVERRIDE_CASES.keys())
+def test_bad_override(tmp_path: Path, args: list[str], expected: list[str]) -> None:
+    assert_bad_input(run_bioswim(tmp_path, *args), tmp_path, *expected)
+    assert snapshot(tmp_path) == {}
+
+
+def test_malformed_study_yaml(tmp_path: Path) -> None:
+    path = write_study(tmp_path, "broken", "paper: x\nfigure: [unclosed\n  robot: : :\n")
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "--config-dir", str(tmp_path / "cfg"), "study=broken")
+    assert_bad_input(result, tmp_path, str(path), "malformed YAML", "line")
+    assert snapshot(tmp_path) == before
+
+
+def test_study_with_empty_sweep_list(tmp_path: Path) -> None:
+    text = STUDY_FILE.read_text()
+    start = text.index("  algo.frequency_hz: [0.1")
+    end = text.index("]", start) + 1
+    path = write_study(tmp_path, "empty_sweep", text[:start] + "  algo.frequency_hz: []" + text[end:])
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "--config-dir", str(tmp_path / "cfg"), "study=empty_sweep")
+    assert_bad_input(result, tmp_path, str(path), "sweep", "algo.frequency_hz", "no values")
+    assert snapshot(tmp_path) == before
+
+
+def test_study_with_unknown_top_level_key(tmp_path: Path) -> None:
+    path = write_study(tmp_path, "extra_key", STUDY_FILE.read_text() + "\nbogus_key: 1\n")
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "--config-dir", str(tmp_path / "cfg"), "study=extra_key")
+    assert_bad_input(result, tmp_path, str(path), "unknown key", "bogus_key", "sweep", "claims")
+    assert snapshot(tmp_path) == before
+
+
+def test_sweep_dir_is_an_existing_file(tmp_path: Path) -> None:
+    existing = tmp_path / "not_a_folder.txt"
+    existing.write_text("keep me\n")
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "study=fish_speed", sweep_dir=existing)
+    assert_bad_input(result, tmp_path, "hydra.sweep.dir", str(existing))
+    assert existing.read_text() == "keep me\n"
+    assert snapshot(tmp_path) == before
+
+
+# Beyond the brief's list: the same contract for two more kinds of bad input.
+
+
+def test_sweep_dir_inside_an_existing_file(tmp_path: Path) -> None:
+    existing = tmp_path / "not_a_folder.txt"
+    existing.write_text("keep me\n")
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "study=fish_speed", sweep_dir=existing / "study")
+    assert_bad_input(result, tmp_path, "hydra.sweep.dir")
+    assert snapshot(tmp_path) == before
+
+
+def test_interpolation_to_a_missing_key(tmp_path: Path) -> None:
+    result = run_bioswim(tmp_path, "study=fish_speed", "algo.phase_deg=${nope}")
+    assert_bad_input(result, tmp_path, "algo.phase_deg")
+    assert snapshot(tmp_path) == {}

@@ -12,7 +12,8 @@ from bioswim.errors import ConfigError
 USAGE = """\
 bioswim list                               the studies, with their paper and figure
 bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
-bioswim report PATH                        rebuild summary, claims, figures and report from a study folder"""
+bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
+bioswim render RUN [--out FILE.gif]        animate an evaluation episode of a run (runs/<...> folder)"""
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -25,6 +26,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
+    render = commands.add_parser("render", help="animate an evaluation episode of a run")
+    render.add_argument("run", type=Path, help="a run folder, e.g. outputs/fish_ppo/runs/algo=ppo,seed=0,...")
+    render.add_argument("--out", type=Path, help="GIF or MP4 file; default: RUN/episode.gif")
+    render.add_argument("--fps", type=float, default=25.0, help="frames per second (the episode is subsampled)")
     try:
         if argv[:1] == ["run"]:
             args = run_parser().parse_intermixed_args(argv[1:])
@@ -32,6 +37,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
         if args.command == "list":
             return list_command(args.config_dir)
+        if args.command == "render":
+            return render_command(args.run, args.out, args.fps)
         return report_command(args.path)
     except ConfigError as exc:
         print(f"bioswim: error: {exc}", file=sys.stderr)
@@ -79,6 +86,20 @@ def report_command(path: Path) -> int:
     outcome = aggregate(path)
     print_outcome(path, outcome)
     return 0 if outcome.all_ok() else 1
+
+
+def render_command(run_dir: Path, out: Path | None, fps: float) -> int:
+    """Write the animation of a run's evaluation episode."""
+    from bioswim.render import render_run
+
+    out = out or run_dir / "episode.gif"
+    if out.suffix not in (".gif", ".mp4"):
+        raise ConfigError(f"--out {out}: give a .gif or .mp4 file")
+    if fps <= 0:
+        raise ConfigError(f"--fps {fps:g}: must be positive")
+    frames = render_run(run_dir, out, fps=fps)
+    print(f"{out}: {frames} frames")
+    return 0
 
 
 def searchpath_dirs(overrides: list[str]) -> list[Path]:

@@ -13,7 +13,6 @@ from typing import Any
 import numpy as np
 
 RESULT = "result.json"
-METRICS = "metrics.csv"
 CONFIG = "config.yaml"
 STATUSES = ("ok", "failed", "diverged")
 

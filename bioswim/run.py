@@ -21,7 +21,7 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from bioswim.config import import_target, validate_run_config
-from bioswim.records import CONFIG, METRICS, RESULT, config_hash, is_finished, write_atomic, write_result, write_series
+from bioswim.records import CONFIG, RESULT, config_hash, is_finished, write_atomic, write_result, write_series
 from bioswim.robots.divergence import Diverged
 
 
@@ -34,14 +34,15 @@ def seed_everything(seed: int) -> None:
 
 
 def job_params(cfg: DictConfig) -> dict[str, Any]:
-    """The values of this job's swept keys, read from its config (keys as the sweep named them)."""
+    """The values of this job's swept keys (a config group's chosen entry by name), as the sweep named them."""
     hydra = HydraConfig.get()
     excluded = set(hydra.job.config.override_dirname.exclude_keys)
+    choices = hydra.runtime.choices
     params = {}
     for line in hydra.overrides.task:
         key = line.split("=", 1)[0].lstrip("+~")
         if key not in excluded:
-            params[key] = OmegaConf.select(cfg, key)
+            params[key] = choices[key] if key in choices else OmegaConf.select(cfg, key)
     return dict(sorted(params.items()))
 
 
@@ -57,11 +58,12 @@ def execute_run(cfg: DictConfig) -> str:
     record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": job_params(cfg)}
     started = time.perf_counter()
     try:
-        metrics, series = build_and_execute(cfg, run_dir)
+        metrics, tables = build_and_execute(cfg, run_dir)
         bad = [name for name, value in metrics.items() if isinstance(value, float) and not math.isfinite(value)]
         if bad:
             raise Diverged(f"non-finite metrics: {', '.join(bad)}")
-        write_series(run_dir / METRICS, series)
+        for name, columns in tables.items():
+            write_series(run_dir / f"{name}.csv", columns)
         record.update(status="ok", metrics=metrics)
     except Diverged as exc:
         record.update(status="diverged", metrics={}, error=str(exc))
@@ -73,8 +75,12 @@ def execute_run(cfg: DictConfig) -> str:
     return record["status"]
 
 
-def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, float], dict[str, np.ndarray]]:
-    """Validate, seed, build robot, task and algo with `instantiate`, and let the algo act on the task."""
+def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
+    """Validate, seed, build robot, task and algo, and let the algo act on the task: metrics and tables.
+
+    The tables are the run's time series by file name: `metrics` is written to metrics.csv, any other NAME
+    to NAME.csv beside it.
+    """
     params = validate_run_config(cfg)  # built from the validated values, so types are the schema's
     for section in ("robot", "task", "algo"):
         import_target(cfg[section]["_target_"])  # import first, so torch (if used) is seeded below

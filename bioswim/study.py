@@ -29,6 +29,18 @@ FIGURES = "figures"
 
 
 @dataclass
+class StudyRecords:
+    """A study folder's records as plots read them: the summary, and each run's tables by name."""
+
+    folder: Path
+    summary: pd.DataFrame
+
+    def table(self, run: str, name: str = "metrics") -> pd.DataFrame:
+        """A run's NAME.csv (metrics.csv by default)."""
+        return pd.read_csv(self.folder / "runs" / run / f"{name}.csv")
+
+
+@dataclass
 class StudyOutcome:
     """What a study folder holds after aggregation."""
 
@@ -59,9 +71,8 @@ def collect(study_dir: Path) -> pd.DataFrame:
         result = read_result(study_dir / "runs" / name)
         if result is None:
             params = {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in name.split(",") if "=" in item)}
-            rows.append({"params": params, "status": "missing", "metrics": {}, "error": "no result.json"})
-        else:
-            rows.append(result)
+            result = {"params": params, "status": "missing", "metrics": {}, "error": "no result.json"}
+        rows.append({**result, "run": name})
     found = {k for row in rows for k in row.get("params", {})}
     keys = [k for k in plan.get("keys", []) if k in found] + sorted(found - set(plan.get("keys", [])))
     names = column_names(keys)
@@ -72,6 +83,7 @@ def collect(study_dir: Path) -> pd.DataFrame:
         record["status"] = row["status"]
         record.update(row.get("metrics") or {})
         record["error"] = row.get("error", "")
+        record["run"] = row["run"]
         records.append(record)
     summary = pd.DataFrame.from_records(records)
     sort_keys = [c for c in [*(names[k] for k in keys if k != "seed"), "seed"] if c in summary]
@@ -105,8 +117,9 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
     write_atomic(study_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
+    records = StudyRecords(study_dir, summary)
     for figure in spec.figures:
-        import_target(figure.plot.target)(summary, study_dir / FIGURES / figure.file, **figure.plot.kwargs())
+        import_target(figure.plot.target)(records, study_dir / FIGURES / figure.file, **figure.plot.kwargs())
     outcome = StudyOutcome(spec, summary, claims)
     write_atomic(study_dir / REPORT, render_report(study_dir, outcome))
     return outcome

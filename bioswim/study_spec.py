@@ -54,7 +54,7 @@ class Profile(Strict):
     """What a profile changes: sweep keys it replaces, fixed overrides it adds, the seeds it runs."""
 
     sweep: dict[str, list[Scalar]] = {}
-    overrides: dict[str, Scalar] = {}
+    overrides: dict[str, Scalar | list[Scalar]] = {}
     seeds: list[int] | None = None
     description: str = ""
 
@@ -69,7 +69,7 @@ class StudySpec(Strict):
     robot: str
     task: str
     algo: str
-    overrides: dict[str, Scalar] = {}
+    overrides: dict[str, Scalar | list[Scalar]] = {}
     sweep: dict[str, list[Scalar]] = {}
     seeds: list[int] = [0]
     profiles: dict[str, Profile] = {}
@@ -123,8 +123,10 @@ class StudySpec(Strict):
         return fixed
 
 
-def hydra_value(value: Scalar) -> str:
-    """A value written in Hydra's override grammar."""
+def hydra_value(value: Scalar | list[Scalar]) -> str:
+    """A value written in Hydra's override grammar (a list as a Hydra list, not a sweep)."""
+    if isinstance(value, list):
+        return "[" + ",".join(hydra_value(v) for v in value) + "]"
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int | float):

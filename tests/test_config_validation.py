@@ -72,11 +72,14 @@ VALID: dict[str, dict[str, st.SearchStrategy[Any]]] = {
         "transient_s": at_least(0),
         "reward_window_s": positive(),
         "record_interval_s": positive(),
+        "action": st.sampled_from(["continuous", "discrete"]),
+        "observation": st.sampled_from(["state", "pixels"]),
+        "pixels": st.integers(16, 512),
     },
     "algo": {
         "waveform": st.sampled_from(WAVEFORMS),
         "frequency_hz": positive(100),
-        "phase_deg": st.floats(allow_nan=False),
+        "phase_deg": st.floats(allow_nan=False, allow_infinity=False),
     },
 }
 FLOAT_KEYS = [

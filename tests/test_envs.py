@@ -13,11 +13,11 @@ ENV_IDS = sorted(ENVS)
 
 
 def rollout(env, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
-    rng = np.random.default_rng(seed)
     observation, _ = env.reset(seed=seed)
+    env.action_space.seed(seed)
     observations, rewards = [observation], []
     for _ in range(steps):
-        observation, reward, _, _, _ = env.step(rng.uniform(-1, 1, (1,)).astype(np.float32))
+        observation, reward, _, _, _ = env.step(env.action_space.sample())
         observations.append(observation)
         rewards.append(reward)
     return np.array(observations), np.array(rewards)

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from bioswim.analysis.tables import group_label, optimum_table, seed_mean
+from bioswim.analysis.tables import group_label, ok_runs, optimum_table, seed_mean
 
 
 @dataclass
@@ -67,3 +67,31 @@ def optimum_found(summary: pd.DataFrame, metric: str, over: str, by: list[str]) 
     expected_groups = summary.groupby(by).ngroups
     ok = bool((counts >= 3).all()) and len(counts) == expected_groups
     return ClaimResult(expected, measured, ok)
+
+
+def seed_mean_at_least(summary: pd.DataFrame, metric: str, threshold: float, by: list[str] = ()) -> ClaimResult:
+    """The metric's mean over seeds is at least threshold, in every group of `by`."""
+    expected = f"mean {metric} over seeds ≥ {threshold:g}" + (f", per {', '.join(by)}" if by else "")
+    means = _group_means(summary, metric, list(by))
+    if not means:
+        return ClaimResult(expected, "no finished runs", False)
+    return ClaimResult(expected, means, all(v >= threshold for v in means.values()))
+
+
+def seed_mean_near_one(summary: pd.DataFrame, metric: str, tolerance: float, by: list[str] = ()) -> ClaimResult:
+    """The ratio's mean over seeds is within tolerance of 1, in every group of `by`."""
+    expected = f"mean {metric} over seeds within {tolerance:.0%} of 1" + (f", per {', '.join(by)}" if by else "")
+    means = _group_means(summary, metric, list(by))
+    if not means:
+        return ClaimResult(expected, "no finished runs", False)
+    return ClaimResult(expected, means, all(abs(v - 1.0) <= tolerance for v in means.values()))
+
+
+def _group_means(summary: pd.DataFrame, metric: str, by: list[str]) -> dict[str, float]:
+    """Mean of the metric over the finished runs of each group ('all' when there are no groups)."""
+    runs = ok_runs(summary)
+    if runs.empty or metric not in runs:
+        return {}
+    if not by:
+        return {"all seeds": round(float(runs[metric].mean()), 4)}
+    return {group_label(by, k): round(float(v), 4) for k, v in runs.groupby(by, sort=True)[metric].mean().items()}

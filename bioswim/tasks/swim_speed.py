@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any
+from collections.abc import Callable
+from typing import Annotated, Any, Literal
 
 import gymnasium as gym
 import numpy as np
@@ -11,16 +12,25 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from pydantic import Field
 
-from bioswim.analysis.gait import bang_bang_fraction, mean_speed
+from bioswim.analysis.gait import bang_bang_fraction, dominant_frequency, mean_speed
 from bioswim.errors import ConfigError
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.fish_ode import BatchIntegrator, FishODE
+from bioswim.tasks.fish_drawing import FishDrawing
 
 Positive = Annotated[float, Field(gt=0)]
+READOUTS = ("position", "forward_speed", "fin_angle", "fin_rate", "servo_angle", "thrust_per_mass")
+
+
+DISCRETE_COMMANDS = np.array([-1.0, 0.0, 1.0])  # action i of the discrete task commands φc = DISCRETE_COMMANDS[i] Φ
 
 
 class SwimSpeed(gym.Env):
-    """Observation [x, x', α, α'], action a ∈ [−1, 1] giving φc = a Φ, reward the speed over the last second."""
+    """Observation [x, x', α, α'], action giving φc ∈ [−Φ, Φ], reward the speed over the last second.
+
+    With `action="continuous"` the action is a ∈ [−1, 1] and φc = a Φ; with `action="discrete"` it is one of
+    three choices, φc ∈ {−Φ, 0, Φ} (seed 001, Fig. 11).
+    """
 
     metadata = {"render_modes": []}
 
@@ -33,8 +43,13 @@ class SwimSpeed(gym.Env):
         transient_s: Annotated[float, Field(ge=0)] = 20.0,
         reward_window_s: Positive = 1.0,
         record_interval_s: Positive = 0.1,
+        action: Literal["continuous", "discrete"] = "continuous",
+        observation: Literal["state", "pixels"] = "state",
+        pixels: Annotated[int, Field(ge=16, le=512)] = 84,
     ) -> None:
         self.robot = robot
+        self.discrete = action == "discrete"
+        self.drawing = FishDrawing(pixels, pixels) if observation == "pixels" else None
         self.amplitude_rad = math.radians(amplitude_deg)
         self.control_dt_s = control_dt_s
         self.nstep = _substeps(control_dt_s, robot.timestep_s)
@@ -42,11 +57,17 @@ class SwimSpeed(gym.Env):
         self.transient_s = transient_s
         self.reward_window_steps = max(1, round(reward_window_s / control_dt_s))
         self.record_every = max(1, round(record_interval_s / control_dt_s))
-        self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
-        # bounds the state cannot leave without diverging: x, x' within the speed bound, α within ±π
-        speed = robot.speed_bound_m_s
-        high = np.array([speed * episode_s, speed, np.pi, 1e3], dtype=np.float32)
-        self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
+        if self.discrete:
+            self.action_space = gym.spaces.Discrete(len(DISCRETE_COMMANDS))
+        else:
+            self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
+        if self.drawing is not None:
+            self.observation_space = gym.spaces.Box(0, 255, shape=(pixels, pixels, 3), dtype=np.uint8)
+        else:
+            # bounds the state cannot leave without diverging: x, x' within the speed bound, α within ±π
+            speed = robot.speed_bound_m_s
+            high = np.array([speed * episode_s, speed, np.pi, 1e3], dtype=np.float32)
+            self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
         self._positions = np.zeros(self.reward_window_steps)
         self._steps = 0
 
@@ -76,9 +97,15 @@ class SwimSpeed(gym.Env):
         self._steps = 0
         return self._observation(), {}
 
+    def normalized_command(self, action) -> float:
+        """The command φc / Φ ∈ [−1, 1] that an action asks for."""
+        if self.discrete:
+            return float(DISCRETE_COMMANDS[int(action)])
+        return min(max(float(np.asarray(action).reshape(-1)[0]), -1.0), 1.0)
+
     def step(self, action):
-        """Hold φc = a Φ for one control step; reward is the mean speed over the last reward window."""
-        command = float(action[0]) * self.amplitude_rad
+        """Hold the action's command for one control step; reward is the mean speed over the last reward window."""
+        command = self.normalized_command(action) * self.amplitude_rad
         self.robot.step(command, self.nstep)
         slot = self._steps % self.reward_window_steps
         oldest = self._positions[slot]
@@ -92,6 +119,8 @@ class SwimSpeed(gym.Env):
 
     def _observation(self) -> np.ndarray:
         r = self.robot
+        if self.drawing is not None:
+            return self.drawing.draw(r.position(), r.fin_angle())
         return np.array((r.position(), r.forward_speed(), r.fin_angle(), r.fin_rate()), dtype=np.float32)
 
     def evaluate_open_loop(self, normalized_commands: np.ndarray) -> tuple[dict[str, float], dict[str, np.ndarray]]:
@@ -99,26 +128,59 @@ class SwimSpeed(gym.Env):
         commands = np.clip(np.asarray(normalized_commands, dtype=float), -1.0, 1.0)
         robot = self.robot
         robot.reset()
-        n = len(commands)
-        names = ("position", "forward_speed", "fin_angle", "fin_rate", "servo_angle", "thrust_per_mass")
-        readouts = [getattr(robot, name) for name in names]
-        series = np.empty((n, len(names)))
+        readouts = [getattr(robot, name) for name in READOUTS]
+        states = np.empty((len(commands), len(READOUTS)))
         for i, command in enumerate((commands * self.amplitude_rad).tolist()):
             robot.step(command, self.nstep)
-            series[i] = [read() for read in readouts]
-        times = self.control_times()[:n]
-        position, _, fin, _, _, thrust = series.T
+            states[i] = [read() for read in readouts]
+        return self.episode_metrics(commands, states), self.episode_series(commands, states)
+
+    def evaluate_policy(self, act: Callable[[np.ndarray], Any], seed: int = 0):
+        """Run one episode choosing actions with act(observation): metrics, series and the episode's return."""
+        observation, _ = self.reset(seed=seed)
+        readouts = [getattr(self.robot, name) for name in READOUTS]
+        commands = np.empty(self.episode_steps)
+        states = np.empty((self.episode_steps, len(READOUTS)))
+        episode_return = 0.0
+        for i in range(self.episode_steps):
+            action = act(observation)
+            commands[i] = self.normalized_command(action)
+            observation, reward, _, _, _ = self.step(action)
+            states[i] = [read() for read in readouts]
+            episode_return += reward
+        metrics = self.episode_metrics(commands, states)
+        metrics["episode_return"] = float(episode_return)
+        return metrics, self.episode_series(commands, states, every=1)
+
+    def episode_metrics(self, commands: np.ndarray, states: np.ndarray) -> dict[str, float]:
+        """Mean speed, bang-bang fraction, thrust and fin amplitude after the transient; the command's frequency."""
+        times = self.control_times()[: len(commands)]
+        position, _, fin, _, _, thrust = states.T
         after = times >= self.transient_s
-        metrics = {
+        return {
             "mean_speed": mean_speed(position, times, self.transient_s),
             "bang_bang_fraction": bang_bang_fraction(commands[after]),
-            "mean_thrust_n": float(np.mean(thrust[after]) * robot.mass_kg),
+            "mean_thrust_n": float(np.mean(thrust[after]) * self.robot.mass_kg),
             "fin_amplitude_deg": float(np.degrees(np.max(np.abs(fin[after])))),
+            "dominant_frequency_hz": dominant_frequency(commands, self.control_dt_s),
         }
-        keep = slice(self.record_every - 1, None, self.record_every)
-        columns = {"t_s": times[keep], "command_deg": np.degrees(commands[keep] * self.amplitude_rad)}
-        columns.update({name: series[keep, k] for k, name in enumerate(names)})
-        return metrics, columns
+
+    def episode_series(
+        self, commands: np.ndarray, states: np.ndarray, every: int | None = None
+    ) -> dict[str, np.ndarray]:
+        """The episode's command and states, every `every` control steps (default: the record interval)."""
+        every = every or self.record_every
+        keep = slice(every - 1, None, every)
+        columns = {
+            "t_s": self.control_times()[: len(commands)][keep],
+            "command_deg": np.degrees(commands[keep] * self.amplitude_rad),
+        }
+        columns.update({name: states[keep, k] for k, name in enumerate(READOUTS)})
+        return columns
+
+    def vectorized(self, num_envs: int) -> SwimSpeedVector:
+        """This task for num_envs fish at once, on the batched numpy path."""
+        return SwimSpeedVector(self, num_envs)
 
 
 def _substeps(control_dt_s: float, timestep_s: float) -> int:
@@ -167,7 +229,10 @@ class SwimSpeedVector(VectorEnv):
             zeros = np.zeros(self.num_envs, dtype=bool)
             return observations, np.zeros(self.num_envs), zeros, zeros.copy(), info
         task = self.task
-        commands = np.clip(np.asarray(actions, dtype=float).reshape(self.num_envs), -1.0, 1.0)
+        if task.discrete:
+            commands = DISCRETE_COMMANDS[np.asarray(actions, dtype=int).reshape(self.num_envs)]
+        else:
+            commands = np.clip(np.asarray(actions, dtype=float).reshape(self.num_envs), -1.0, 1.0)
         commands = np.clip(commands * task.amplitude_rad, -self._limit, self._limit)
         with np.errstate(over="ignore", invalid="ignore"):
             for _ in range(task.nstep):
@@ -187,6 +252,9 @@ class SwimSpeedVector(VectorEnv):
 
     def _observations(self) -> np.ndarray:
         fish = self._fish
+        drawing = self.task.drawing
+        if drawing is not None:
+            return np.stack([drawing.draw(x, a) for x, a in zip(fish.position, fish.fin, strict=True)])
         return np.stack([fish.position, fish.speed, fish.fin, fish.fin_rate], axis=1).astype(np.float32)
 
 

@@ -1,0 +1,70 @@
+"""PPO on the fish: bioswim's learner against a bare SB3 script, and the batched VecEnv against DummyVecEnv.
+
+Targets (issue 3): bioswim's PPO ≥ 0.95× the env-steps/s of a bare SB3 PPO script (same env and
+hyperparameters); PPO with 16 envs on bioswim's batched VecEnv ≥ 2× SB3's DummyVecEnv of 16 fish envs.
+All measured in this one process, one torch thread.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import torch
+from stable_baselines3 import PPO
+from stable_baselines3.common.env_util import make_vec_env
+
+import bioswim  # noqa: F401
+from bioswim.learn.sb3_learner import SB3Learner
+from bioswim.learn.vec_env import BatchedVecEnv
+from bioswim.robots.fish_ode import FishODE
+from bioswim.tasks.swim_speed import SwimSpeed
+
+TASK = {"amplitude_deg": 60.0, "episode_s": 8.0, "transient_s": 4.0}
+
+
+def rate(learn, steps: int) -> float:
+    """Env steps per second of one call."""
+    start = time.perf_counter()
+    learn()
+    return steps / (time.perf_counter() - start)
+
+
+def main() -> None:
+    """Print the rates and their ratios."""
+    torch.set_num_threads(1)
+    steps = 40_960
+    bare_env = gym.make("bioswim/FishSpeed-v0", **TASK)
+    bare = rate(lambda: PPO("MlpPolicy", bare_env, seed=0, device="cpu").learn(steps), steps)
+    with tempfile.TemporaryDirectory() as tmp:
+        learner = SB3Learner(total_steps=steps, eval_every_steps=5000, reference_frequencies_hz=[1.4])
+        ours = rate(lambda: learner.execute(SwimSpeed(FishODE(), **TASK), seed=0, run_dir=Path(tmp)), steps)
+    print(f"bare SB3 PPO script, 1 env:              {bare:7.0f} env-steps/s")
+    print(f"bioswim PPO (evaluation, TensorBoard):   {ours:7.0f} env-steps/s  ratio {ours / bare:.3f} (target ≥ 0.95)")
+
+    n_envs, vec_steps = 16, 2 * 16 * 2048
+    dummy_env = make_vec_env("bioswim/FishSpeed-v0", n_envs=n_envs, env_kwargs=TASK)
+    dummy = rate(lambda: PPO("MlpPolicy", dummy_env, seed=0, device="cpu").learn(vec_steps), vec_steps)
+    batched_env = BatchedVecEnv(SwimSpeed(FishODE(), **TASK).vectorized(n_envs))
+    batched = rate(lambda: PPO("MlpPolicy", batched_env, seed=0, device="cpu").learn(vec_steps), vec_steps)
+    print(f"PPO, 16 envs, SB3 DummyVecEnv:           {dummy:7.0f} env-steps/s")
+    print(
+        f"PPO, 16 envs, bioswim BatchedVecEnv:     {batched:7.0f} env-steps/s  ratio {batched / dummy:.2f} (target ≥ 2)"
+    )
+
+    def collect(env) -> float:
+        model = PPO("MlpPolicy", env, seed=0, device="cpu", n_steps=2048)
+        _, callback = model._setup_learn(total_timesteps=n_envs * 2048)  # SB3's own set-up before collecting
+        callback.on_training_start(locals(), globals())
+        start = time.perf_counter()
+        model.collect_rollouts(model.env, callback, model.rollout_buffer, n_rollout_steps=2048)
+        return n_envs * 2048 / (time.perf_counter() - start)
+
+    print(f"rollout collection alone, 16 envs: DummyVecEnv {collect(dummy_env):7.0f}, ", end="")
+    print(f"BatchedVecEnv {collect(batched_env):7.0f} env-steps/s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,118 @@
+"""Learn a policy with a Stable-Baselines3 algorithm within a budget of env steps, evaluating periodically."""
+
+from __future__ import annotations
+
+import copy
+import inspect
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+from pydantic import Field
+
+from bioswim.analysis.gait import compare_to_square_sweep
+from bioswim.config import import_target
+from bioswim.control.waveform import square_wave_sweep
+from bioswim.errors import ConfigError
+from bioswim.learn.callbacks import PeriodicEvaluation
+from bioswim.learn.vec_env import BatchedVecEnv
+
+PositiveInt = Annotated[int, Field(gt=0)]
+# the fish_speed study's frequencies: the open-loop square waves a learned gait is compared with
+FISH_SPEED_FREQUENCIES_HZ = [0.1, *(round(0.2 * k, 1) for k in range(1, 26))]
+
+
+class SB3Learner:
+    """An SB3 algorithm (or one written in SB3's style) trained on the task, then its best policy evaluated."""
+
+    def __init__(
+        self,
+        algorithm: str = "stable_baselines3.PPO",
+        policy: str = "MlpPolicy",
+        total_steps: PositiveInt = 100_000,
+        eval_every_steps: PositiveInt = 5_000,
+        n_envs: PositiveInt = 1,
+        hyperparameters: dict[str, Any] | None = None,
+        policy_kwargs: dict[str, Any] | None = None,
+        torch_threads: PositiveInt = 1,
+        progress_bar: bool = False,
+        reference_frequencies_hz: list[float] | None = None,
+    ) -> None:
+        self.algorithm = algorithm
+        self.policy = policy
+        self.total_steps = total_steps
+        self.eval_every_steps = eval_every_steps
+        self.n_envs = n_envs
+        self.hyperparameters = dict(hyperparameters or {})
+        self.policy_kwargs = dict(policy_kwargs or {})
+        self.torch_threads = torch_threads
+        self.progress_bar = progress_bar
+        self.reference_frequencies_hz = list(reference_frequencies_hz or FISH_SPEED_FREQUENCIES_HZ)
+
+    @classmethod
+    def check_config(cls, algo: dict[str, Any], robot: dict[str, Any]) -> None:
+        """Reject hyperparameters that the SB3 algorithm does not take."""
+        del robot
+        accepted = set(inspect.signature(import_target(algo["algorithm"])).parameters)
+        for name in algo["hyperparameters"] or {}:
+            if name not in accepted or name in ("policy", "env", "seed", "policy_kwargs", "tensorboard_log"):
+                allowed = sorted(
+                    accepted - {"policy", "env", "seed", "policy_kwargs", "tensorboard_log", "_init_setup_model"}
+                )
+                raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(allowed)}")
+
+    def build(self, task, seed: int, tensorboard_dir: Path | None = None):
+        """The SB3 model on n_envs copies of the task (one batched env when the task has a batched path)."""
+        import torch
+        from stable_baselines3.common.monitor import Monitor
+        from stable_baselines3.common.vec_env import DummyVecEnv
+
+        torch.set_num_threads(self.torch_threads)
+        if hasattr(task, "vectorized"):
+            env = BatchedVecEnv(task.vectorized(self.n_envs))
+        else:
+            env = DummyVecEnv([lambda: Monitor(copy.deepcopy(task)) for _ in range(self.n_envs)])
+        algorithm = import_target(self.algorithm)
+        return algorithm(
+            self.policy,
+            env,
+            seed=seed,
+            device="cpu",
+            tensorboard_log=str(tensorboard_dir) if tensorboard_dir else None,
+            policy_kwargs=self.policy_kwargs or None,
+            verbose=0,
+            **self.hyperparameters,
+        )
+
+    def execute(self, task, seed: int, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
+        """Learn, keep the best evaluated model, and compare its gait with the task's best square wave."""
+        model = self.build(task, seed, run_dir / "tensorboard")
+        evaluation_task = copy.deepcopy(task)
+
+        def evaluate(current_model):
+            return evaluation_task.evaluate_policy(lambda obs: current_model.predict(obs, deterministic=True)[0])
+
+        callback = PeriodicEvaluation(evaluate, self.eval_every_steps, best_model_path=run_dir / "best_model.zip")
+        model.learn(total_timesteps=self.total_steps, callback=callback, progress_bar=self.progress_bar)
+        model.save(run_dir / "model.zip")
+        metrics, episode = callback.best
+        reference = square_wave_sweep(evaluation_task, self.reference_frequencies_hz)
+        metrics = {
+            **metrics,
+            **compare_to_square_sweep(metrics["mean_speed"], metrics["dominant_frequency_hz"], reference),
+            "final_eval_return": callback.curve["eval_return"][-1],
+        }
+        curve = {name: np.asarray(values, dtype=float) for name, values in callback.curve.items()}
+        return metrics, {"metrics": curve, "episode": episode, "reference": reference}
+
+    def load_policy(self, task, run_dir: Path):
+        """The run's best saved model as a deterministic policy of the task."""
+        del task
+        model = load_model(run_dir, self.algorithm)
+        return lambda observation: model.predict(observation, deterministic=True)[0]
+
+
+def load_model(run_dir: Path, algorithm: str = "stable_baselines3.PPO", best: bool = True):
+    """The model a learned run saved (its best evaluated one by default), ready to `predict`."""
+    path = run_dir / ("best_model.zip" if best else "model.zip")
+    return import_target(algorithm).load(path, device="cpu")

@@ -1,0 +1,22 @@
+# PPO (Stable-Baselines3, as it is) on the true state [x, x', α, α'] (seed 001, Fig. 6a).
+_target_: bioswim.learn.sb3_learner.SB3Learner
+algorithm: stable_baselines3.PPO  # the SB3 class (or one written in SB3's style) to train
+policy: MlpPolicy  # SB3 policy: two hidden layers of 64 for actor and critic
+total_steps: 100000  # env-step budget; SB3's PPO matches the best square wave within ~100k steps here
+eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps (paper: 5000)
+n_envs: 1  # envs stepped together; the fish runs them all in one numpy step
+torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
+progress_bar: false  # SB3's progress bar (tqdm/rich) on stderr
+reference_frequencies_hz: null  # square waves the learned gait is compared with; null: fish_speed's 0.1–5 Hz
+policy_kwargs: null  # passed to the SB3 policy (net_arch, activation_fn, ...); null: SB3's defaults
+hyperparameters:  # passed to SB3's PPO as they are; these are SB3's defaults
+  learning_rate: 3.0e-4  # Adam step size
+  n_steps: 2048  # env steps per env collected before each update
+  batch_size: 64  # minibatch size of each gradient step
+  n_epochs: 10  # passes over each rollout
+  gamma: 0.99  # discount factor
+  gae_lambda: 0.95  # GAE bias/variance trade-off
+  clip_range: 0.2  # PPO's policy-ratio clip
+  ent_coef: 0.0  # entropy bonus
+  vf_coef: 0.5  # value-loss weight
+  max_grad_norm: 0.5  # gradient clipping

@@ -1,0 +1,105 @@
+"""Learners: the batched SB3 VecEnv, periodic evaluation, learning on a tiny budget, save and load."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv
+
+import bioswim  # noqa: F401
+from bioswim.analysis.gait import compare_to_square_sweep, dominant_frequency
+from bioswim.learn.sb3_learner import SB3Learner, load_model
+from bioswim.learn.vec_env import BatchedVecEnv
+from bioswim.robots.fish_ode import FishODE
+from bioswim.tasks.swim_speed import SwimSpeed
+
+
+def fish_task(**kwargs) -> SwimSpeed:
+    return SwimSpeed(FishODE(), **{"amplitude_deg": 60.0, "episode_s": 2.0, "transient_s": 1.0, **kwargs})
+
+
+@pytest.mark.parametrize("action", ["continuous", "discrete"])
+def test_batched_vec_env_steps_like_sb3_dummy_vec_env(action):
+    n = 4
+    batched = BatchedVecEnv(fish_task(action=action).vectorized(n))
+    dummy = DummyVecEnv([lambda: Monitor(fish_task(action=action)) for _ in range(n)])
+    rng = np.random.default_rng(0)
+    np.testing.assert_array_equal(batched.reset(), dummy.reset())
+    for _ in range(250):  # past the end of the 100-step episodes, twice
+        if action == "discrete":
+            actions = rng.integers(0, 3, size=n)
+        else:
+            actions = rng.uniform(-1, 1, size=(n, 1)).astype(np.float32)
+        b_obs, b_rew, b_done, b_info = batched.step(actions)
+        d_obs, d_rew, d_done, d_info = dummy.step(actions)
+        np.testing.assert_allclose(b_obs, d_obs, rtol=1e-6, atol=1e-7)
+        np.testing.assert_allclose(b_rew, d_rew, rtol=1e-6, atol=1e-9)
+        np.testing.assert_array_equal(b_done, d_done)
+        for bi, di in zip(b_info, d_info, strict=True):
+            assert ("terminal_observation" in bi) == ("terminal_observation" in di)
+            if "episode" in di:
+                assert bi["episode"]["l"] == di["episode"]["l"]
+                assert bi["episode"]["r"] == pytest.approx(di["episode"]["r"], rel=1e-5)
+                np.testing.assert_allclose(bi["terminal_observation"], di["terminal_observation"], rtol=1e-6)
+
+
+def test_dominant_frequency_of_a_known_signal():
+    t = 0.02 * np.arange(400)
+    assert dominant_frequency(np.sign(np.sin(2 * np.pi * 1.4 * t)), 0.02) == pytest.approx(1.4, abs=0.02)
+    assert dominant_frequency(np.sin(2 * np.pi * 2.3 * t + 0.4), 0.02) == pytest.approx(2.3, abs=0.02)
+    assert dominant_frequency(np.zeros(400), 0.02) == 0.0
+
+
+def test_comparison_with_the_square_sweep():
+    sweep = {"frequency_hz": np.array([0.5, 1.0, 1.5, 2.0]), "mean_speed": np.array([0.1, 0.3, 0.4, 0.2])}
+    result = compare_to_square_sweep(0.36, 1.2, sweep)
+    assert result == {
+        "best_square_speed": 0.4,
+        "best_square_frequency_hz": 1.5,
+        "speed_ratio_to_best_square": pytest.approx(0.9),
+        "frequency_ratio_to_best_square": pytest.approx(0.8),
+    }
+
+
+def random_policy_return(task: SwimSpeed, episodes: int = 5) -> float:
+    rng = np.random.default_rng(0)
+    returns = [task.evaluate_policy(lambda obs: rng.uniform(-1, 1, (1,)))[0]["episode_return"] for _ in range(episodes)]
+    return float(np.mean(returns))
+
+
+def test_ppo_learns_to_swim_faster_than_a_random_policy_and_reloads(tmp_path):
+    task = fish_task(episode_s=8.0, transient_s=4.0)
+    learner = SB3Learner(
+        total_steps=20_480,
+        eval_every_steps=4096,
+        n_envs=4,
+        hyperparameters={"n_steps": 512},
+        reference_frequencies_hz=[0.5, 1.4, 3.0],
+    )
+    metrics, tables = learner.execute(task, seed=0, run_dir=tmp_path)
+    assert metrics["episode_return"] > random_policy_return(fish_task(episode_s=8.0, transient_s=4.0)) + 5.0
+    assert list(tables) == ["metrics", "episode", "reference"]
+    assert tables["metrics"]["env_steps"][-1] >= 20_480
+    model = load_model(tmp_path)
+    observation, _ = task.reset(seed=0)
+    again = load_model(tmp_path)
+    for _ in range(50):
+        action, _ = model.predict(observation, deterministic=True)
+        np.testing.assert_array_equal(action, again.predict(observation, deterministic=True)[0])
+        observation, *_ = task.step(action)
+    assert any((tmp_path / "tensorboard").rglob("events.out.tfevents.*"))
+
+
+def test_unknown_hyperparameter_is_rejected():
+    from bioswim.errors import ConfigError
+
+    params = {"algorithm": "stable_baselines3.PPO", "hyperparameters": {"n_stepz": 3}}
+    with pytest.raises(ConfigError, match=r"algo\.hyperparameters\.n_stepz"):
+        SB3Learner.check_config(params, {})
+
+
+def test_discrete_task_maps_actions_to_minus_zero_plus_phi():
+    env = gym.make("bioswim/FishSpeedDiscrete-v0", amplitude_deg=40.0).unwrapped
+    env.reset(seed=0)
+    assert [env.normalized_command(a) for a in range(3)] == [-1.0, 0.0, 1.0]
+    assert env.action_space == gym.spaces.Discrete(3)

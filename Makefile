@@ -40,6 +40,8 @@ format: $(STAMP) ## apply ruff's fixes and formatting
 bench: $(STAMP) ## measure throughput and overheads (prints the figures the issues ask for)
 	$(BIN)/python bench/fish_sim.py
 	$(BIN)/python bench/fish_speed_study.py
+	$(BIN)/python bench/fish_pixels.py
+	$(BIN)/python bench/fish_learning.py
 
 clean: ## remove outputs/ and caches (keeps .venv)
 	rm -rf outputs multirun .pytest_cache .ruff_cache .hypothesis

@@ -2,7 +2,7 @@
 
 Targets (issue 3): bioswim's PPO ≥ 0.95× the env-steps/s of a bare SB3 PPO script (same env and
 hyperparameters); PPO with 16 envs on bioswim's batched VecEnv ≥ 2× SB3's DummyVecEnv of 16 fish envs.
-All measured in this one process, one torch thread.
+All measured in this one process, one torch thread; DroQ's env-steps/s printed too.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.env_util import make_vec_env
 
 import bioswim  # noqa: F401
+from bioswim.learn.droq import DroQ
 from bioswim.learn.sb3_learner import SB3Learner
 from bioswim.learn.vec_env import BatchedVecEnv
 from bioswim.robots.fish_ode import FishODE
@@ -64,6 +65,11 @@ def main() -> None:
 
     print(f"rollout collection alone, 16 envs: DummyVecEnv {collect(dummy_env):7.0f}, ", end="")
     print(f"BatchedVecEnv {collect(batched_env):7.0f} env-steps/s")
+
+    droq_steps = 300
+    droq = DroQ("MlpPolicy", bare_env, seed=0, device="cpu", gradient_steps=20, learning_starts=100)
+    droq_rate = rate(lambda: droq.learn(droq_steps), droq_steps)
+    print(f"DroQ, 20 updates per env step:           {droq_rate:7.1f} env-steps/s ({20 * droq_rate:.0f} updates/s)")
 
 
 if __name__ == "__main__":

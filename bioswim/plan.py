@@ -10,7 +10,6 @@ from hydra import compose, initialize_config_dir
 from hydra._internal.config_loader_impl import get_overrides_dirname
 from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.global_hydra import GlobalHydra
-from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.override_parser.types import Override
 from hydra.errors import ConfigCompositionException, HydraException, MissingConfigException, OverrideParseException
 from omegaconf import OmegaConf
@@ -63,11 +62,10 @@ class SweepPlan:
 
 def parse_overrides(args: list[str]) -> list[Override]:
     """Parse command-line overrides with Hydra's grammar; bad syntax is a ConfigError naming the argument."""
-    parser = OverridesParser.create()
     parsed = []
     for arg in args:
         try:
-            parsed.extend(parser.parse_overrides([arg]))
+            parsed.append(parse_override(arg))
         except OverrideParseException as exc:
             reason = str(exc).splitlines()[0]
             raise ConfigError(f"cannot parse override {arg!r}: {reason}") from None
@@ -77,11 +75,11 @@ def parse_overrides(args: list[str]) -> list[Override]:
 def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
     """The sweep that `bioswim run` will launch: study selections, fixed overrides, sweep, then the user's."""
     user = parse_overrides(args)
-    by_key = {o.get_key_element(): o for o in user}
+    by_key = {o.key_or_group: o for o in user}
     if "study" not in by_key:
         raise ConfigError("study is required: bioswim run study=NAME [overrides]  (see `bioswim list`)")
     if by_key["study"].is_sweep_override():
-        raise ConfigError("study: give one study per command (bioswim reproduce runs several)")
+        raise ConfigError("study: give one study per command")
     study_file = find_study(str(by_key["study"].value()), config_dirs)
     profile = str(by_key["profile"].value()) if "profile" in by_key else "full"
     if "profile" in by_key and by_key["profile"].is_sweep_override():

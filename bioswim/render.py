@@ -5,12 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from hydra.utils import instantiate
 from omegaconf import OmegaConf
 
-from bioswim.config import validate_run_config
 from bioswim.errors import ConfigError
 from bioswim.records import CONFIG
+from bioswim.run import build_components
 from bioswim.tasks.fish_drawing import FishDrawing
 
 
@@ -19,10 +18,7 @@ def episode_of(run_dir: Path) -> tuple[dict[str, np.ndarray], float]:
     if not (run_dir / CONFIG).is_file():
         raise ConfigError(f"{run_dir}: not a run folder (no {CONFIG}); give a folder under <study>/runs/")
     cfg = OmegaConf.load(run_dir / CONFIG)
-    params = validate_run_config(cfg)
-    robot = instantiate(cfg.robot, **params["robot"])
-    task = instantiate(cfg.task, robot=robot, **params["task"])
-    algo = instantiate(cfg.algo, **params["algo"])
+    _, task, algo = build_components(cfg)
     if not hasattr(algo, "load_policy"):
         raise ConfigError(f"{run_dir}: algo {cfg.algo._target_} has no policy to replay")
     _, series = task.evaluate_policy(algo.load_policy(task, run_dir))

@@ -75,17 +75,23 @@ def execute_run(cfg: DictConfig) -> str:
     return record["status"]
 
 
+def build_components(cfg: DictConfig) -> tuple[Any, Any, Any]:
+    """Validate the config and build robot, task and algo with `instantiate`, from the validated values."""
+    params = validate_run_config(cfg)  # so that types are the schema's (and containers plain lists and dicts)
+    robot = instantiate(cfg.robot, **params["robot"], _convert_="all")
+    task = instantiate(cfg.task, robot=robot, **params["task"], _convert_="all")
+    algo = instantiate(cfg.algo, **params["algo"], _convert_="all")
+    return robot, task, algo
+
+
 def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
-    """Validate, seed, build robot, task and algo, and let the algo act on the task: metrics and tables.
+    """Seed, build robot, task and algo, and let the algo act on the task: its metrics and tables.
 
     The tables are the run's time series by file name: `metrics` is written to metrics.csv, any other NAME
     to NAME.csv beside it.
     """
-    params = validate_run_config(cfg)  # built from the validated values, so types are the schema's
     for section in ("robot", "task", "algo"):
         import_target(cfg[section]["_target_"])  # import first, so torch (if used) is seeded below
     seed_everything(int(cfg.seed))
-    robot = instantiate(cfg.robot, **params["robot"])
-    task = instantiate(cfg.task, robot=robot, **params["task"])
-    algo = instantiate(cfg.algo, **params["algo"])
+    _, task, algo = build_components(cfg)
     return algo.execute(task, seed=int(cfg.seed), run_dir=run_dir)

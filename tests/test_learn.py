@@ -103,3 +103,19 @@ def test_discrete_task_maps_actions_to_minus_zero_plus_phi():
     env.reset(seed=0)
     assert [env.normalized_command(a) for a in range(3)] == [-1.0, 0.0, 1.0]
     assert env.action_space == gym.spaces.Discrete(3)
+
+
+def test_normalized_run_replays_its_best_episode_from_the_saved_files(tmp_path):
+    task = fish_task()
+    learner = SB3Learner(
+        total_steps=2048,
+        eval_every_steps=1024,
+        hyperparameters={"n_steps": 512},
+        reference_frequencies_hz=[1.4],
+        normalize_observations=True,
+        normalize_rewards=True,
+    )
+    _, tables = learner.execute(task, seed=0, run_dir=tmp_path)
+    assert (tmp_path / "vecnormalize.pkl").is_file()
+    _, replay = fish_task().evaluate_policy(learner.load_policy(fish_task(), tmp_path))
+    np.testing.assert_array_equal(replay["command_deg"], tables["episode"]["command_deg"])

@@ -17,14 +17,22 @@ class PeriodicEvaluation(BaseCallback):
     """Every `every_steps` env steps (and at the end), evaluate the policy; keep the best episode and model.
 
     `evaluate(model)` returns an episode's metrics (with `episode_return`) and its time series. The learning
-    curve is in `curve`; the best evaluation in `best` and, when `best_model_path` is given, on disk.
+    curve is in `curve`; the best evaluation in `best` and, when `best_model_path` is given, on disk
+    (`on_new_best` is called then, to save what goes with the model).
     """
 
-    def __init__(self, evaluate: Callable[[Any], Evaluation], every_steps: int, best_model_path: Path | None = None):
+    def __init__(
+        self,
+        evaluate: Callable[[Any], Evaluation],
+        every_steps: int,
+        best_model_path: Path | None = None,
+        on_new_best: Callable[[], None] | None = None,
+    ):
         super().__init__()
         self.evaluate = evaluate
         self.every_steps = every_steps
         self.best_model_path = best_model_path
+        self.on_new_best = on_new_best
         self.curve: dict[str, list[float]] = {"env_steps": [], "eval_return": [], "eval_mean_speed": [], "wall_s": []}
         self.best: Evaluation | None = None
         self._next = every_steps
@@ -53,3 +61,5 @@ class PeriodicEvaluation(BaseCallback):
             self.best = ({**metrics, "best_at_env_steps": float(self.num_timesteps)}, series)
             if self.best_model_path is not None:
                 self.model.save(self.best_model_path)
+            if self.on_new_best is not None:
+                self.on_new_best()

@@ -9,6 +9,7 @@ from typing import Annotated, Any
 
 import numpy as np
 from pydantic import Field
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from bioswim.analysis.gait import compare_to_square_sweep
 from bioswim.config import import_target
@@ -18,6 +19,9 @@ from bioswim.learn.callbacks import PeriodicEvaluation
 from bioswim.learn.vec_env import BatchedVecEnv
 
 PositiveInt = Annotated[int, Field(gt=0)]
+NORMALIZER = "vecnormalize.pkl"  # SB3's VecNormalize statistics of a run trained with normalization
+# arguments of an SB3 algorithm that the learner sets itself, not from `hyperparameters`
+SET_BY_BIOSWIM = {"policy", "env", "seed", "device", "policy_kwargs", "tensorboard_log", "verbose", "_init_setup_model"}
 # the fish_speed study's frequencies: the open-loop square waves a learned gait is compared with
 FISH_SPEED_FREQUENCIES_HZ = [0.1, *(round(0.2 * k, 1) for k in range(1, 26))]
 
@@ -37,6 +41,9 @@ class SB3Learner:
         torch_threads: PositiveInt = 1,
         progress_bar: bool = False,
         reference_frequencies_hz: list[float] | None = None,
+        normalize_observations: bool = False,
+        normalize_rewards: bool = False,
+        device: str = "cpu",
     ) -> None:
         self.algorithm = algorithm
         self.policy = policy
@@ -48,36 +55,46 @@ class SB3Learner:
         self.torch_threads = torch_threads
         self.progress_bar = progress_bar
         self.reference_frequencies_hz = list(reference_frequencies_hz or FISH_SPEED_FREQUENCIES_HZ)
+        self.normalize_observations = normalize_observations
+        self.normalize_rewards = normalize_rewards
+        self.device = device
 
     @classmethod
     def check_config(cls, algo: dict[str, Any], robot: dict[str, Any]) -> None:
         """Reject hyperparameters that the SB3 algorithm does not take."""
         del robot
-        accepted = set(inspect.signature(import_target(algo["algorithm"])).parameters)
+        allowed = set(inspect.signature(import_target(algo["algorithm"])).parameters) - SET_BY_BIOSWIM
         for name in algo["hyperparameters"] or {}:
-            if name not in accepted or name in ("policy", "env", "seed", "policy_kwargs", "tensorboard_log"):
-                allowed = sorted(
-                    accepted - {"policy", "env", "seed", "policy_kwargs", "tensorboard_log", "_init_setup_model"}
-                )
-                raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(allowed)}")
+            if name not in allowed:
+                raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(sorted(allowed))}")
 
     def build(self, task, seed: int, tensorboard_dir: Path | None = None):
-        """The SB3 model on n_envs copies of the task (one batched env when the task has a batched path)."""
+        """The SB3 model on n_envs copies of the task.
+
+        The copies run as one batched env when the task has a batched path and n_envs > 1 (for one env the
+        task's scalar step is faster), else as SB3's DummyVecEnv of Monitored copies.
+        """
         import torch
         from stable_baselines3.common.monitor import Monitor
-        from stable_baselines3.common.vec_env import DummyVecEnv
 
         torch.set_num_threads(self.torch_threads)
-        if hasattr(task, "vectorized"):
+        if hasattr(task, "vectorized") and self.n_envs > 1:
             env = BatchedVecEnv(task.vectorized(self.n_envs))
         else:
             env = DummyVecEnv([lambda: Monitor(copy.deepcopy(task)) for _ in range(self.n_envs)])
+        if self.normalize_observations or self.normalize_rewards:
+            gamma = self.hyperparameters.get("gamma", 0.99)
+            env = VecNormalize(
+                env, norm_obs=self.normalize_observations, norm_reward=self.normalize_rewards, gamma=gamma
+            )
         algorithm = import_target(self.algorithm)
+        if hasattr(algorithm, "wrap_env"):  # an algorithm that needs its own env wrappers (DrQ-v2: frame stack)
+            env = algorithm.wrap_env(env)
         return algorithm(
             self.policy,
             env,
             seed=seed,
-            device="cpu",
+            device=self.device,
             tensorboard_log=str(tensorboard_dir) if tensorboard_dir else None,
             policy_kwargs=self.policy_kwargs or None,
             verbose=0,
@@ -88,11 +105,18 @@ class SB3Learner:
         """Learn, keep the best evaluated model, and compare its gait with the task's best square wave."""
         model = self.build(task, seed, run_dir / "tensorboard")
         evaluation_task = copy.deepcopy(task)
+        normalizer = model.get_vec_normalize_env()
 
         def evaluate(current_model):
-            return evaluation_task.evaluate_policy(lambda obs: current_model.predict(obs, deterministic=True)[0])
+            return evaluation_task.evaluate_policy(policy_of(current_model, normalizer))
 
-        callback = PeriodicEvaluation(evaluate, self.eval_every_steps, best_model_path=run_dir / "best_model.zip")
+        def save_normalizer() -> None:  # beside best_model.zip: the statistics that model was evaluated with
+            if normalizer is not None:
+                normalizer.save(str(run_dir / NORMALIZER))
+
+        callback = PeriodicEvaluation(
+            evaluate, self.eval_every_steps, best_model_path=run_dir / "best_model.zip", on_new_best=save_normalizer
+        )
         model.learn(total_timesteps=self.total_steps, callback=callback, progress_bar=self.progress_bar)
         model.save(run_dir / "model.zip")
         metrics, episode = callback.best
@@ -106,13 +130,27 @@ class SB3Learner:
         return metrics, {"metrics": curve, "episode": episode, "reference": reference}
 
     def load_policy(self, task, run_dir: Path):
-        """The run's best saved model as a deterministic policy of the task."""
-        del task
-        model = load_model(run_dir, self.algorithm)
+        """The run's best saved model (with its observation normalization) as a deterministic policy of the task."""
+        normalizer = None
+        if (run_dir / NORMALIZER).is_file():
+            normalizer = VecNormalize.load(str(run_dir / NORMALIZER), DummyVecEnv([lambda: copy.deepcopy(task)]))
+        return policy_of(load_model(run_dir, self.algorithm, device=self.device), normalizer)
+
+
+def policy_of(model, normalizer=None):
+    """A deterministic act(observation) of an SB3 model on the task's own observations, for one episode.
+
+    Observations are normalized as in the model's training; an algorithm that acts on stacked frames
+    (DrQ-v2) stacks them itself, from a fresh stack, so call this once per episode.
+    """
+    if hasattr(model, "frame_stack_policy"):
+        return model.frame_stack_policy()
+    if normalizer is None or not normalizer.norm_obs:
         return lambda observation: model.predict(observation, deterministic=True)[0]
+    return lambda observation: model.predict(normalizer.normalize_obs(observation), deterministic=True)[0]
 
 
-def load_model(run_dir: Path, algorithm: str = "stable_baselines3.PPO", best: bool = True):
+def load_model(run_dir: Path, algorithm: str = "stable_baselines3.PPO", best: bool = True, device: str = "cpu"):
     """The model a learned run saved (its best evaluated one by default), ready to `predict`."""
     path = run_dir / ("best_model.zip" if best else "model.zip")
-    return import_target(algorithm).load(path, device="cpu")
+    return import_target(algorithm).load(path, device=device)

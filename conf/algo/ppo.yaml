@@ -8,6 +8,9 @@ n_envs: 1  # envs stepped together; the fish runs them all in one numpy step
 torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
 progress_bar: false  # SB3's progress bar (tqdm/rich) on stderr
 reference_frequencies_hz: null  # square waves the learned gait is compared with; null: fish_speed's 0.1–5 Hz
+normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
+device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
+normalize_rewards: false  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
 policy_kwargs: null  # passed to the SB3 policy (net_arch, activation_fn, ...); null: SB3's defaults
 hyperparameters:  # passed to SB3's PPO as they are; these are SB3's defaults
   learning_rate: 3.0e-4  # Adam step size

@@ -1,0 +1,28 @@
+# DroQ (seed 001, Fig. 10): SAC whose critics have dropout and layer norm, 20 critic updates per env step.
+# About 7 env steps/s on this CPU: 3,500 steps take about 9 minutes.
+_target_: bioswim.learn.sb3_learner.SB3Learner
+algorithm: bioswim.learn.droq.DroQ  # SAC with DroQ's critics (bioswim/learn/droq.py), in SB3's style
+policy: MlpPolicy  # DroQPolicy
+total_steps: 3500  # env-step budget; SAC at UTD 20 reaches 0.9–0.95 of the best square wave in 3,000–3,500
+eval_every_steps: 500  # evaluate the deterministic policy every this many env steps
+n_envs: 1  # one env: every env step is followed by gradient_steps updates
+torch_threads: 1  # torch CPU threads of this run
+progress_bar: false  # SB3's progress bar (tqdm/rich) on stderr
+reference_frequencies_hz: null  # square waves the learned gait is compared with; null: fish_speed's 0.1–5 Hz
+normalize_observations: true  # SB3's VecNormalize on observations (running mean and std, saved with the model)
+device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
+normalize_rewards: true  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
+policy_kwargs:
+  dropout_rate: 0.05  # dropout after each hidden linear layer of the critics (paper: 0.05)
+  layer_norm: true  # layer norm after the dropout (DroQ)
+  net_arch: [256, 256]  # hidden layers of actor and critics
+hyperparameters:  # passed to SB3's SAC as they are
+  learning_rate: 3.0e-4  # Adam step size of actor, critics and entropy coefficient
+  buffer_size: 1000000  # replay buffer capacity
+  learning_starts: 100  # env steps of random actions before learning
+  batch_size: 256  # minibatch size of each update
+  tau: 0.005  # soft update rate of the target critics
+  gamma: 0.99  # discount factor
+  train_freq: 1  # update after every env step
+  gradient_steps: 20  # updates per env step: the update-to-data ratio (paper: 20)
+  ent_coef: auto  # entropy coefficient, tuned to the target entropy

@@ -1,0 +1,53 @@
+# Seed 001, Fig. 5 (red circle) and 6b: DrQ-v2 from pixels, the simulator's top view (Fig. 4) at 84 × 84,
+# 3 stacked frames. The paper: it learns near the optimum. `full` is the paper's network, sized for a GPU
+# (about 0.5 updates/s on this CPU: days); `profile=cpu` is the reduced encoder of algo=drqv2_cpu, with
+# which the claim is checked on this machine: about an hour a seed (50k env steps, ≈ 7 updates/s), 3 seeds.
+paper: 001_13bf22cc4fc1e7fe.txt
+figure: Fig. 5, 6b
+description: DrQ-v2 from pixels of the simulator's drawing swims near the best square wave
+robot: fish_ode
+task: swim_speed
+algo: drqv2
+overrides:
+  task.observation: pixels  # the simulator's top view, drawn with numpy
+  task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
+  task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half
+sweep:
+  algo: [drqv2]
+  task.amplitude_deg: [60]
+seeds: [0, 1, 2]
+profiles:
+  cpu:
+    description: the reduced encoder sized for a 2-core CPU (algo=drqv2_cpu)
+    sweep:
+      algo: [drqv2_cpu]
+  smoke:
+    description: 32 × 32 pixels, 300 env steps, a tiny network, one seed
+    seeds: [0]
+    sweep:
+      algo: [drqv2_cpu]
+    overrides:
+      task.pixels: 32
+      algo.total_steps: 300
+      algo.eval_every_steps: 150
+      algo.hyperparameters.learning_starts: 100
+      algo.hyperparameters.batch_size: 16
+      algo.hyperparameters.buffer_size: 1000
+      algo.policy_kwargs.channels: 8
+      algo.policy_kwargs.hidden_dim: 32
+      algo.reference_frequencies_hz: [0.5, 1.4, 3.0]
+claims:
+  - id: speed_ratio
+    text: DrQ-v2 from pixels swims at ≥ 70% of the best square wave's speed (mean over seeds; paper - near optimal)
+    figure: Fig. 5, 6b
+    check: {_target_: bioswim.analysis.claims.seed_mean_at_least, metric: speed_ratio_to_best_square, threshold: 0.7}
+figures:
+  - file: learning_curve.png
+    caption: Evaluation return against env steps, mean and range over seeds (Fig. 6b)
+    plot: {_target_: bioswim.analysis.plots.learning_curve, by: [algo]}
+  - file: best_episode.png
+    caption: Command and speed in the best evaluation episode of the best seed
+    plot: {_target_: bioswim.analysis.plots.episode_trace, by: [algo]}
+  - file: learned_vs_square.png
+    caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 5)
+    plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [algo]}

@@ -14,6 +14,7 @@ import numpy as np
 
 RESULT = "result.json"
 CONFIG = "config.yaml"
+COMMAND = "command.txt"
 STATUSES = ("ok", "failed", "diverged")
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import random
+import shlex
 import sys
 import time
 import traceback
@@ -21,7 +22,7 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from bioswim.config import import_target, validate_run_config
-from bioswim.records import CONFIG, RESULT, config_hash, is_finished, write_atomic, write_result, write_series
+from bioswim.records import COMMAND, CONFIG, RESULT, config_hash, is_finished, write_atomic, write_result, write_series
 from bioswim.robots.divergence import Diverged
 
 
@@ -46,6 +47,18 @@ def job_params(cfg: DictConfig) -> dict[str, Any]:
     return dict(sorted(params.items()))
 
 
+def run_command() -> str:
+    """The command that reruns this one job into the same study folder."""
+    hydra = HydraConfig.get()
+    words = [
+        "bioswim",
+        "run",
+        *map(shlex.quote, hydra.overrides.task),
+        f"hydra.sweep.dir={shlex.quote(hydra.sweep.dir)}",
+    ]
+    return " ".join(words)
+
+
 def execute_run(cfg: DictConfig) -> str:
     """Run one job into its Hydra output folder unless it already finished with this config; its status."""
     run_dir = Path(HydraConfig.get().runtime.output_dir)
@@ -55,6 +68,7 @@ def execute_run(cfg: DictConfig) -> str:
         return "ok"
     (run_dir / RESULT).unlink(missing_ok=True)
     write_atomic(run_dir / CONFIG, OmegaConf.to_yaml(cfg, resolve=True))
+    write_atomic(run_dir / COMMAND, run_command() + "\n")
     record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": job_params(cfg)}
     started = time.perf_counter()
     try:

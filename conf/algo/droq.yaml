@@ -7,7 +7,7 @@ total_steps: 3500  # env-step budget; SAC at UTD 20 reaches 0.9–0.95 of the be
 eval_every_steps: 500  # evaluate the deterministic policy every this many env steps
 n_envs: 1  # one env: every env step is followed by gradient_steps updates
 torch_threads: 1  # torch CPU threads of this run
-progress_bar: false  # SB3's progress bar (tqdm/rich) on stderr
+progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
 reference_frequencies_hz: null  # square waves the learned gait is compared with; null: fish_speed's 0.1–5 Hz
 normalize_observations: true  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)

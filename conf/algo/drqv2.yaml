@@ -7,7 +7,7 @@ total_steps: 500000  # env-step budget (DrQ-v2's easy DMC tasks: about 500k agen
 eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps (paper: 5000)
 n_envs: 1  # one env: every 2 env steps are followed by one update
 torch_threads: 1  # torch CPU threads of this run
-progress_bar: false  # SB3's progress bar (tqdm/rich) on stderr
+progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
 reference_frequencies_hz: null  # square waves the learned gait is compared with; null: fish_speed's 0.1–5 Hz
 normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: auto  # torch device: cpu, cuda or auto (cuda when there is one)

@@ -6,7 +6,7 @@ total_steps: 100000  # env-step budget; SB3's PPO matches the best square wave w
 eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps (paper: 5000)
 n_envs: 1  # envs stepped together; the fish runs them all in one numpy step
 torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
-progress_bar: false  # SB3's progress bar (tqdm/rich) on stderr
+progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
 reference_frequencies_hz: null  # square waves the learned gait is compared with; null: fish_speed's 0.1–5 Hz
 normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)

@@ -8,12 +8,14 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from bioswim.errors import ConfigError
+from bioswim.fit.commands import add_fit_parser, fit_command
 
 USAGE = """\
 bioswim list                               the studies, with their paper and figure
 bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
-bioswim render RUN [--out FILE.gif]        animate an evaluation episode of a run (runs/<...> folder)"""
+bioswim render RUN [--out FILE.gif]        animate an evaluation episode of a run (runs/<...> folder)
+bioswim fit fin|thrust|drag TABLE --out DIR  fit the fish model to recorded tables (fit synthesize: test data)"""
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -26,6 +28,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
+    add_fit_parser(commands)
     render = commands.add_parser("render", help="animate an evaluation episode of a run")
     render.add_argument("run", type=Path, help="a run folder, e.g. outputs/fish_ppo/runs/algo=ppo,seed=0,...")
     render.add_argument("--out", type=Path, help="GIF or MP4 file; default: RUN/episode.gif")
@@ -39,6 +42,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return list_command(args.config_dir)
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
+        if args.command == "fit":
+            return fit_command(args)
         return report_command(args.path)
     except ConfigError as exc:
         print(f"bioswim: error: {exc}", file=sys.stderr)

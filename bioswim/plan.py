@@ -6,6 +6,7 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import yaml
 from hydra import compose, initialize_config_dir
 from hydra._internal.config_loader_impl import get_overrides_dirname
 from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
@@ -16,7 +17,7 @@ from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from bioswim.compose import JobComposer, parse_all, parse_override
-from bioswim.config import CONF_DIR, validate_run_config
+from bioswim.config import COMPONENTS, CONF_DIR, validate_run_config
 from bioswim.errors import ConfigError
 from bioswim.records import write_atomic
 from bioswim.study_spec import StudySpec, find_study, hydra_value, load_study
@@ -95,6 +96,8 @@ def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
         key = override.key_or_group
         if override.is_hydra_override():
             hydra_lines[key] = override.input_line
+        elif key in COMPONENTS and str(override.value()).endswith((".yaml", ".yml")):
+            lines.update(entry_file_overrides(key, Path(str(override.value()))))
         elif key not in ("study", "profile"):
             lines[key] = override.input_line
     overrides = list(lines.values())
@@ -118,6 +121,24 @@ def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
     ]
     validate_jobs(jobs, plan.hydra_overrides, config_dirs)
     return plan
+
+
+def entry_file_overrides(group: str, path: Path) -> dict[str, str]:
+    """`robot=PATH.yaml`: the conf entry with the file's `_target_`, then each of the file's values over it."""
+    if not path.is_file():
+        raise ConfigError(f"{group}={path}: no such file")
+    try:
+        entry = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{group}={path}: malformed YAML: {str(exc).splitlines()[0]}") from None
+    if not isinstance(entry, dict) or "_target_" not in entry:
+        raise ConfigError(f"{group}={path}: expected a {group} entry with a _target_")
+    for candidate in sorted((CONF_DIR / group).glob("*.yaml")):
+        if (yaml.safe_load(candidate.read_text()) or {}).get("_target_") == entry["_target_"]:
+            lines = {group: f"{group}={candidate.stem}"}
+            lines.update({f"{group}.{k}": f"{group}.{k}={hydra_value(v)}" for k, v in entry.items() if k != "_target_"})
+            return lines
+    raise ConfigError(f"{group}={path}: no conf/{group} entry has _target_ {entry['_target_']}")
 
 
 def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:

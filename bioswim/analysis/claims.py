@@ -95,3 +95,13 @@ def _group_means(summary: pd.DataFrame, metric: str, by: list[str]) -> dict[str,
     if not by:
         return {"all seeds": round(float(runs[metric].mean()), 4)}
     return {group_label(by, k): round(float(v), 4) for k, v in runs.groupby(by, sort=True)[metric].mean().items()}
+
+
+def all_at_most(summary: pd.DataFrame, metrics: list[str], threshold: float) -> ClaimResult:
+    """Every listed metric is at most threshold in every finished run; measured is each one's worst run."""
+    expected = f"{', '.join(metrics)} ≤ {threshold:g} in every run"
+    runs = ok_runs(summary)
+    if runs.empty or any(m not in runs for m in metrics):
+        return ClaimResult(expected, "no finished runs", False)
+    worst = {m: round(float(runs[m].max()), 5) for m in metrics}
+    return ClaimResult(expected, worst, all(v <= threshold for v in worst.values()))

@@ -115,3 +115,20 @@ def learned_vs_reference(records, path: Path, by: list[str] = ()) -> None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     save(fig, path)
+
+
+def series_overlay(records, path: Path, x: str, columns: list[str], xlabel: str = "", ylabel: str = "") -> None:
+    """Columns of each finished run's metrics.csv against x, a panel per run."""
+    runs = ok_runs(records.summary)
+    fig, axes = plt.subplots(1, max(1, len(runs)), figsize=(5 * max(1, len(runs)), 3.2), squeeze=False, sharey=True)
+    for ax, (_, row) in zip(axes[0], runs.iterrows(), strict=False):
+        table = records.table(row["run"])
+        for column in columns:
+            ax.plot(table[x], table[column], lw=1, label=column)
+        ax.set_title(f"seed {row['seed']}", fontsize=9)
+        ax.set_xlabel(xlabel or x)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel(ylabel)
+    if axes[0][0].get_legend_handles_labels()[0]:
+        axes[0][0].legend(fontsize=8)
+    save(fig, path)

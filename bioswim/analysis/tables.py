@@ -35,3 +35,21 @@ def optimum_table(summary: pd.DataFrame, metric: str, over: str, by: list[str], 
     table = pd.DataFrame(rows, columns=[*by, f"best_{over}", metric])
     table.attrs["title"] = title or f"Best {over} by {', '.join(by)}"
     return table
+
+
+def parameter_table(summary: pd.DataFrame, names: list[str], title: str = "") -> pd.DataFrame:
+    """For each parameter: its mean fitted value and stderr over the finished runs, and its worst relative error."""
+    runs = ok_runs(summary)
+    rows = [
+        {
+            "parameter": name,
+            "fitted": runs[f"{name}_fitted"].mean(),
+            "stderr": runs[f"{name}_stderr"].mean(),
+            "worst relative error": runs[f"{name}_error"].max(),
+        }
+        for name in names
+        if f"{name}_fitted" in runs
+    ]
+    table = pd.DataFrame(rows, columns=["parameter", "fitted", "stderr", "worst relative error"])
+    table.attrs["title"] = title or "Fitted parameters"
+    return table

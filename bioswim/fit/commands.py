@@ -1,0 +1,118 @@
+"""`bioswim fit fin|thrust|drag|synthesize`: from recorded tables to fit.json, robot.yaml and a figure."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+
+from bioswim.errors import ConfigError
+from bioswim.fit.fin import FitError, fit_fin
+from bioswim.fit.outputs import BASE_ROBOT, draw_fin, draw_line, write_fit
+from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
+from bioswim.fit.tables import DRAG_COLUMNS, THRUST_COLUMNS, read_fin_traces, read_table
+from bioswim.fit.thrust_drag import fit_drag, fit_thrust, thrust_regressor
+from bioswim.records import write_atomic
+
+
+def add_fit_parser(commands) -> None:
+    """The `fit` subcommand and its four actions."""
+    fit = commands.add_parser("fit", help="fit the fish model to recorded traces (lmfit)")
+    actions = fit.add_subparsers(dest="action", required=True)
+    for name, what in (("fin", "fin-angle traces"), ("thrust", "mean thrust"), ("drag", "drag against speed")):
+        action = actions.add_parser(name, help=f"fit to {what}")
+        action.add_argument("table", type=Path, help="the CSV table (see the README for its columns)")
+        action.add_argument("--out", type=Path, required=True, help="folder for fit.json, robot.yaml, figure.png")
+        action.add_argument("--robot", type=Path, default=BASE_ROBOT, help="robot entry the fitted values go into")
+        if name == "fin":
+            action.add_argument("--substeps", type=int, default=4, help="integration steps per sampling interval")
+    synth = actions.add_parser("synthesize", help="write traces, thrust and drag tables from known parameters")
+    synth.add_argument("--out", type=Path, required=True, help="folder for traces.csv, thrust.csv, drag.csv")
+    synth.add_argument("--params", default="", help="NAME=VALUE,... of lambda Omega Delta omega0 xi Ct Cd (SI)")
+    synth.add_argument("--noise-deg", type=float, default=0.5, help="std of the fin-angle noise (deg)")
+    synth.add_argument("--seed", type=int, default=0, help="seed of the noise")
+
+
+def fit_command(args: argparse.Namespace) -> int:
+    """Run one `bioswim fit` action; 1 when the fit does not converge (nothing written), else 0."""
+    if args.action == "synthesize":
+        return synthesize_command(args)
+    if not args.robot.is_file():
+        raise ConfigError(f"--robot {args.robot}: no such file")
+    try:
+        if args.action == "fin":
+            if args.substeps < 1:
+                raise ConfigError(f"--substeps {args.substeps}: must be at least 1")
+            traces = read_fin_traces(args.table)
+            result = fit_fin(traces, substeps=args.substeps)
+            draw = lambda path: draw_fin(path, traces, result)  # noqa: E731
+        elif args.action == "thrust":
+            table = read_table(args.table, THRUST_COLUMNS)
+            result = fit_thrust(table)
+            x = thrust_regressor(table)
+            draw = lambda path: draw_line(  # noqa: E731
+                path,
+                x,
+                table["thrust_n"].to_numpy(),
+                result.simulated[0],
+                "⟨α'²⟩ = ω² α*max² / 2 (rad²/s²)",
+                "mean thrust (N)",
+                f"Ct = {result.params['Ct']['value']:.4g} N·s²/rad²",
+            )
+        else:
+            table = read_table(args.table, DRAG_COLUMNS)
+            result = fit_drag(table)
+            draw = lambda path: draw_line(  # noqa: E731
+                path,
+                table["speed_m_s"].to_numpy(),
+                table["drag_n"].to_numpy(),
+                result.simulated[0],
+                "speed (m/s)",
+                "drag (N)",
+                f"Cd = {result.params['Cd']['value']:.4g} kg/m",
+            )
+    except FitError as exc:
+        print(f"bioswim: {exc}", flush=True)
+        return 1
+    write_fit(args.out, result, args.table.name, draw, base=args.robot)
+    for name, p in result.params.items():
+        spread = f" ± {p['stderr']:.3g}" if p["stderr"] is not None and math.isfinite(p["stderr"]) else ""
+        print(f"{name} = {p['value']:.6g}{spread}")
+    print(
+        f"residual rms {result.residual_rms:.4g} over {result.n_samples} samples; wrote {args.out}/fit.json, robot.yaml"
+    )
+    return 0
+
+
+def parse_params(text: str) -> dict[str, float]:
+    """--params 'lambda=0.5,Omega=6': the paper's values with these replaced."""
+    values = dict(PAPER_VALUES)
+    for item in filter(None, (part.strip() for part in text.split(","))):
+        name, _, value = item.partition("=")
+        if name not in values:
+            raise ConfigError(f"--params {name}: unknown parameter; allowed: {', '.join(values)}")
+        try:
+            values[name] = float(value)
+        except ValueError:
+            raise ConfigError(f"--params {name}={value!r}: expected a number") from None
+        if not math.isfinite(values[name]) or values[name] <= 0:
+            raise ConfigError(f"--params {name}={value}: must be a positive number")
+    return values
+
+
+def synthesize_command(args: argparse.Namespace) -> int:
+    """Write traces.csv, thrust.csv and drag.csv from the given parameters."""
+    values = parse_params(args.params)
+    if args.noise_deg < 0:
+        raise ConfigError(f"--noise-deg {args.noise_deg:g}: must be ≥ 0")
+    rng = np.random.default_rng(args.seed)
+    fin = synthesize_fin(values, rng, noise_deg=args.noise_deg)
+    thrust = synthesize_thrust(fin, values["Ct"], rng)
+    drag = synthesize_drag(values["Cd"], rng)
+    args.out.mkdir(parents=True, exist_ok=True)
+    for name, table in (("traces", fin), ("thrust", thrust), ("drag", drag)):
+        write_atomic(args.out / f"{name}.csv", table.to_csv(index=False))
+    print(f"wrote {args.out}/traces.csv ({fin['run'].nunique()} runs), thrust.csv, drag.csv")
+    return 0

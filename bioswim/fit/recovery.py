@@ -1,0 +1,54 @@
+"""Synthesize recordings from known parameters, fit them back, and measure how close the fit comes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from bioswim.fit.fin import fit_fin
+from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
+from bioswim.fit.tables import FinTrace
+from bioswim.fit.thrust_drag import fit_drag, fit_thrust
+
+
+class FitRecovery:
+    """An `algo` for the fish_fit study: synthesize → fit fin, thrust and drag → relative error per parameter.
+
+    It needs no task: the truth is its own `values` (the paper's by default); the run's seed draws the noise.
+    """
+
+    def __init__(
+        self,
+        values: dict[str, float] | None = None,
+        noise_deg: float = 0.5,
+        duration_s: float = 20.0,
+        substeps: int = 4,
+    ) -> None:
+        self.values = {**PAPER_VALUES, **(values or {})}
+        self.noise_deg = noise_deg
+        self.duration_s = duration_s
+        self.substeps = substeps
+
+    def execute(self, task, seed: int, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
+        """Metrics `<name>_fitted`, `<name>_stderr` and `<name>_error` (relative) of each parameter."""
+        del task, run_dir
+        rng = np.random.default_rng(seed)
+        fin_table = synthesize_fin(self.values, rng, noise_deg=self.noise_deg, duration_s=self.duration_s)
+        traces = [
+            FinTrace(str(run), rows["t"].to_numpy(), np.radians(rows["phi_c_deg"]), np.radians(rows["alpha_deg"]))
+            for run, rows in fin_table.groupby("run", sort=True)
+        ]
+        fin = fit_fin(traces, substeps=self.substeps)
+        thrust = fit_thrust(synthesize_thrust(fin_table, self.values["Ct"], rng))
+        drag = fit_drag(synthesize_drag(self.values["Cd"], rng))
+        params = {**fin.params, **thrust.params, **drag.params}
+        metrics: dict[str, float] = {"fin_residual_rms_deg": float(np.degrees(fin.residual_rms))}
+        for name, fitted in params.items():
+            metrics[f"{name}_fitted"] = fitted["value"]
+            metrics[f"{name}_stderr"] = fitted["stderr"]
+            metrics[f"{name}_error"] = abs(fitted["value"] / self.values[name] - 1.0)
+        first = traces[0]
+        series = {"t_s": first.t, "command_deg": np.degrees(first.command), "fin_measured_deg": np.degrees(first.fin)}
+        series["fin_fitted_deg"] = np.degrees(fin.simulated[0])
+        return metrics, {"metrics": series}

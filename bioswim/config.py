@@ -41,7 +41,10 @@ def import_target(path: str) -> Any:
 def schema_of(target: str) -> type[BaseModel]:
     """A pydantic model of the keyword arguments of the class (or function) named by target."""
     obj = import_target(target)
-    signature = inspect.signature(obj, eval_str=True)
+    try:
+        signature = inspect.signature(obj, eval_str=True)
+    except (TypeError, ValueError):
+        raise ConfigError(f"_target_={target!r} is not a class or function that takes a config") from None
     fields: dict[str, Any] = {}
     for name, parameter in signature.parameters.items():
         if name in INJECTED or parameter.kind in (parameter.VAR_POSITIONAL, parameter.VAR_KEYWORD):

@@ -109,7 +109,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
     fixed_keys = [o.key_or_group for o in parsed if o.key_or_group not in swept]
 
     sweep_dir = _sweep_dir(hydra_lines, spec.name, profile)
-    hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={sweep_dir}"
+    hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={hydra_value(str(sweep_dir))}"
     hydra_lines["hydra.job.config.override_dirname.exclude_keys"] = (
         f"hydra.job.config.override_dirname.exclude_keys=[{','.join(map(hydra_value, fixed_keys))}]"
     )
@@ -133,6 +133,9 @@ def entry_file_overrides(group: str, path: Path) -> dict[str, str]:
         raise ConfigError(f"{group}={path}: malformed YAML: {str(exc).splitlines()[0]}") from None
     if not isinstance(entry, dict) or "_target_" not in entry:
         raise ConfigError(f"{group}={path}: expected a {group} entry with a _target_")
+    for key, value in entry.items():
+        if not isinstance(value, str | int | float | bool):
+            raise ConfigError(f"{group}={path}: {key} must be a number or a word, not {value!r}")
     for candidate in sorted((CONF_DIR / group).glob("*.yaml")):
         if (yaml.safe_load(candidate.read_text()) or {}).get("_target_") == entry["_target_"]:
             lines = {group: f"{group}={candidate.stem}"}
@@ -146,7 +149,10 @@ def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
     line = hydra_lines.get("hydra.sweep.dir")
     if line is None:
         return Path("outputs") / (study if profile == "full" else f"{study}-{profile}")
-    path = Path(line.split("=", 1)[1])
+    value = parse_override(line).value()
+    if not isinstance(value, str) or "${" in line:
+        raise ConfigError(f"{line}: give the folder as a plain path (no sweep, no interpolation)")
+    path = Path(value)
     for existing in (path, *path.parents):
         if existing.exists():
             if not existing.is_dir():

@@ -16,6 +16,8 @@ RESULT = "result.json"
 CONFIG = "config.yaml"
 COMMAND = "command.txt"
 STATUSES = ("ok", "failed", "diverged")
+UMASK = os.umask(0o022)
+os.umask(UMASK)
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -23,6 +25,7 @@ def write_atomic(path: Path, text: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(fd, 0o666 & ~UMASK)  # as open() would create it (mkstemp makes 0600)
         with os.fdopen(fd, "w") as handle:
             handle.write(text)
         os.replace(tmp, path)

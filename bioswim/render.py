@@ -26,7 +26,7 @@ def episode_of(run_dir: Path) -> tuple[dict[str, np.ndarray], float]:
 
 
 def render_run(run_dir: Path, out: Path, height: int = 160, width: int = 480, fps: float = 25.0) -> int:
-    """Write a GIF (or MP4, by out's suffix) of the run's evaluation episode; return the number of frames."""
+    """Write a GIF of the run's evaluation episode; return the number of frames."""
     series, dt = episode_of(run_dir)
     every = max(1, round(1.0 / (fps * dt)))
     drawing = FishDrawing(height, width)
@@ -35,8 +35,5 @@ def render_run(run_dir: Path, out: Path, height: int = 160, width: int = 480, fp
     import imageio.v3 as iio
 
     out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix == ".gif":
-        iio.imwrite(out, frames, duration=1000.0 * every * dt, loop=0)
-    else:
-        iio.imwrite(out, frames, fps=1.0 / (every * dt))
+    iio.imwrite(out, frames, duration=1000.0 * every * dt, loop=0)
     return len(frames)

@@ -1,15 +1,17 @@
 """One run: build robot, task and algo from the config, execute, and write the run's records.
 
 `execute_run` is the Hydra task function: Hydra (or a launcher on another machine) calls it once per job
-with the job's composed config. It never raises for a failing run: the run's `result.json` says
-`failed` or `diverged`, and the sweep goes on.
+with the job's composed config. A failing run does not end the sweep: its `result.json` says `failed` or
+`diverged` (only a record that cannot be written at all, a full disk say, escapes).
 """
 
 from __future__ import annotations
 
+import json
 import math
 import random
 import shlex
+import shutil
 import sys
 import time
 import traceback
@@ -22,8 +24,19 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from bioswim.config import import_target, validate_run_config
-from bioswim.records import COMMAND, CONFIG, RESULT, config_hash, is_finished, write_atomic, write_result, write_series
+from bioswim.records import (
+    COMMAND,
+    CONFIG,
+    RESULT,
+    config_hash,
+    is_finished,
+    json_safe,
+    write_atomic,
+    write_result,
+    write_series,
+)
 from bioswim.robots.divergence import Diverged
+from bioswim.study_spec import hydra_value
 
 
 def seed_everything(seed: int) -> None:
@@ -47,16 +60,28 @@ def job_params(cfg: DictConfig) -> dict[str, Any]:
     return dict(sorted(params.items()))
 
 
-def run_command() -> str:
-    """The command that reruns this one job into the same study folder."""
+def run_command(run_dir: Path) -> str:
+    """The command that reruns this one job alone, into a folder of its own under the study's `reruns/`."""
     hydra = HydraConfig.get()
-    words = [
-        "bioswim",
-        "run",
-        *map(shlex.quote, hydra.overrides.task),
-        f"hydra.sweep.dir={shlex.quote(hydra.sweep.dir)}",
-    ]
+    rerun_dir = Path(hydra.sweep.dir) / "reruns" / run_dir.name
+    overrides = [*hydra.overrides.task, f"hydra.sweep.dir={hydra_value(str(rerun_dir))}"]
+    words = ["bioswim", "run", *map(shlex.quote, overrides)]
     return " ".join(words)
+
+
+def start_afresh(run_dir: Path) -> None:
+    """Empty a run folder before its run starts (again): nothing of an earlier attempt stays beside the new one.
+
+    Only a folder under a study's `runs/` is emptied; elsewhere (a custom hydra.sweep.subdir) just the result.
+    """
+    if run_dir.parent.name != "runs":
+        (run_dir / RESULT).unlink(missing_ok=True)
+        return
+    for path in run_dir.iterdir():
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        else:
+            path.unlink()
 
 
 def execute_run(cfg: DictConfig) -> str:
@@ -66,19 +91,21 @@ def execute_run(cfg: DictConfig) -> str:
     digest = config_hash(resolved)
     if is_finished(run_dir, digest):
         return "ok"
-    (run_dir / RESULT).unlink(missing_ok=True)
-    write_atomic(run_dir / CONFIG, OmegaConf.to_yaml(cfg, resolve=True))
-    write_atomic(run_dir / COMMAND, run_command() + "\n")
-    record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": job_params(cfg)}
+    record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": {}}
     started = time.perf_counter()
     try:
+        start_afresh(run_dir)
+        write_atomic(run_dir / CONFIG, OmegaConf.to_yaml(cfg, resolve=True))
+        write_atomic(run_dir / COMMAND, run_command(run_dir) + "\n")
+        record["params"] = job_params(cfg)
         metrics, tables = build_and_execute(cfg, run_dir)
-        bad = [name for name, value in metrics.items() if isinstance(value, float) and not math.isfinite(value)]
+        bad = [n for n, v in metrics.items() if isinstance(v, float | np.floating) and not math.isfinite(v)]
         if bad:
             raise Diverged(f"non-finite metrics: {', '.join(bad)}")
         for name, columns in tables.items():
             write_series(run_dir / f"{name}.csv", columns)
-        record.update(status="ok", metrics=metrics)
+        record.update(status="ok", metrics=json_safe(metrics))
+        json.dumps(record["metrics"])  # a metric JSON cannot hold fails the run here, not the sweep
     except Diverged as exc:
         record.update(status="diverged", metrics={}, error=str(exc))
     except Exception as exc:  # a failing run is a result of the sweep, not the end of it

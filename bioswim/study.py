@@ -112,7 +112,11 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder."""
     if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
         raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
-    spec = load_study(study_dir / STUDY_COPY, name=json.loads((study_dir / PLAN).read_text())["study"])
+    try:
+        name = json.loads((study_dir / PLAN).read_text())["study"]
+    except (ValueError, KeyError, TypeError):
+        raise ConfigError(f"{study_dir / PLAN}: not a bioswim sweep record") from None
+    spec = load_study(study_dir / STUDY_COPY, name=name)
     summary = collect(study_dir)
     write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)

@@ -96,8 +96,11 @@ class StudySpec(Strict):
 
     def resolved(self, profile: str) -> StudySpec:
         """This study as the given profile runs it (the `full` profile is the study itself)."""
-        if profile not in self.profiles:
+        if profile == "full":
             return self
+        if profile not in self.profiles:
+            allowed = ", ".join(["full", *self.profiles])
+            raise ConfigError(f"profile={profile}: study {self.name} has no such profile; allowed: {allowed}")
         change = self.profiles[profile]
         for key, values in change.sweep.items():
             if not values:

@@ -23,8 +23,6 @@ hydra:
         kv_sep: "="
         item_sep: ","
         exclude_keys: [study, profile]  # `bioswim run` adds every key that the sweep does not vary
-  run:
-    dir: outputs/${study}
   sweep:
     dir: outputs/${study}  # the study folder; never a timestamp, so a rerun resumes into it
     subdir: runs/${hydra:job.override_dirname}

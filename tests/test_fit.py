@@ -103,7 +103,7 @@ def test_a_fit_that_does_not_converge_is_exit_1_with_lmfits_message_and_writes_n
     monkeypatch.setattr(lmfit, "minimize", stalled)
     out = tmp_path / "fin"
     assert main(["fit", "fin", str(synthesized / "traces.csv"), "--out", str(out)]) == 1
-    assert "did not converge" in capsys.readouterr().out
+    assert "did not converge" in capsys.readouterr().err
     assert not out.exists()
 
 

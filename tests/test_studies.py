@@ -2,6 +2,7 @@
 
 import json
 import os
+import shlex
 import signal
 import subprocess
 import sys
@@ -191,3 +192,46 @@ def test_list_names_every_study_with_its_paper_and_figure(capsys):
         spec = load_study(path)
         line = next(line for line in out.splitlines() if line.startswith(name))
         assert spec.paper in line and spec.figure in line and spec.description in line
+
+
+def test_a_study_whose_every_run_fails_still_writes_its_report(tmp_path, monkeypatch):
+    (tmp_path / "broken_algo.py").write_text(
+        "from bioswim.learn.sb3_learner import SB3Learner\n"
+        "class Broken(SB3Learner):\n"
+        "    def execute(self, task, seed, run_dir):\n"
+        "        raise RuntimeError('no learning today')\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    folder = tmp_path / "out"
+    args = ["run", "study=fish_ppo", "profile=smoke", "algo._target_=broken_algo.Broken", f"hydra.sweep.dir={folder}"]
+    assert run_cli(*args) == 1
+    assert (pd.read_csv(folder / "summary.csv")["status"] == "failed").all()
+    assert all(not c["ok"] for c in json.loads((folder / "claims.json").read_text()))
+    assert "Runs that did not finish" in (folder / "report.md").read_text()
+
+
+def test_an_unknown_profile_of_a_study_is_bad_input(tmp_path, capsys):
+    assert run_cli("run", "study=fish_ppo", "profile=cpu", f"hydra.sweep.dir={tmp_path / 'x'}") == 2
+    err = capsys.readouterr().err
+    assert err.startswith("bioswim: error: profile=cpu") and "full, smoke" in err
+    assert not (tmp_path / "x").exists()
+
+
+def test_command_txt_reruns_the_run_alone_beside_the_study(tmp_path):
+    folder = tmp_path / "study"
+    assert run_cli("run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={folder}") == 0
+    run = sorted((folder / "runs").iterdir())[0]
+    words = shlex.split((run / "command.txt").read_text())
+    assert words[:2] == ["bioswim", "run"] and f"hydra.sweep.dir='{folder / 'reruns' / run.name}'" in words
+    assert run_cli(*words[1:]) == 0
+    again = folder / "reruns" / run.name
+    original = pd.read_csv(folder / "summary.csv").iloc[[0]].drop(columns=["run"]).reset_index(drop=True)
+    rerun = pd.read_csv(again / "summary.csv").drop(columns=["run"])
+    pd.testing.assert_frame_equal(rerun[original.columns], original)
+    assert json.loads((folder / "sweep.json").read_text())["runs"]  # the study's own record is untouched
+    assert len(json.loads((folder / "sweep.json").read_text())["runs"]) == 9
+
+
+def test_records_are_readable_by_others(tmp_path):
+    assert run_cli("run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path}") == 0
+    assert (tmp_path / "summary.csv").stat().st_mode & 0o044 == 0o044

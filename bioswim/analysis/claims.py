@@ -88,7 +88,7 @@ def seed_mean_near_one(summary: pd.DataFrame, metric: str, tolerance: float, by:
 
 
 def _group_means(summary: pd.DataFrame, metric: str, by: list[str]) -> dict[str, float]:
-    """Mean of the metric over the finished runs of each group ('all' when there are no groups)."""
+    """Mean of the metric over the finished runs of each group ('all seeds' when there are no groups)."""
     runs = ok_runs(summary)
     if runs.empty or metric not in runs:
         return {}

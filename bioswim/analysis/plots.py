@@ -60,6 +60,8 @@ def save(fig, path: Path) -> None:
 def groups_of(summary: pd.DataFrame, by: list[str]):
     """(label, rows) for each group of the finished runs; one group of all of them when by is empty."""
     runs = ok_runs(summary)
+    if runs.empty:
+        return []
     if not by:
         return [("", runs)]
     return [(group_label(by, values), rows) for values, rows in runs.groupby(by, sort=True)]
@@ -90,7 +92,7 @@ def episode_trace(records, path: Path, rank_by: str = "episode_return", by: list
     fig, axes = plt.subplots(2, max(1, len(groups)), figsize=(5 * max(1, len(groups)), 4.6), squeeze=False)
     for column, (label, best) in enumerate(groups):
         episode = records.table(best["run"], "episode")
-        axes[0][column].step(episode["t_s"], episode["command_deg"], where="post", lw=1)
+        axes[0][column].step(episode["t_s"], episode["command_deg"], where="pre", lw=1)  # held until t_s
         axes[0][column].set_title(f"{label} seed {best['seed']}".strip(), fontsize=9)
         axes[0][column].set_ylabel("command φc (deg)")
         axes[1][column].plot(episode["t_s"], episode["forward_speed"], lw=1)

@@ -42,20 +42,20 @@ class Waveform:
     def execute(self, task, seed: int, run_dir) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
         """Drive the task open loop for one episode: its metrics and its time series (metrics.csv)."""
         del seed, run_dir  # an open-loop wave is deterministic and saves nothing of its own
-        metrics, series = task.evaluate_open_loop(self.normalized_commands(task.control_times()))
+        metrics, series = task.evaluate_open_loop(self.normalized_commands(task.command_times()))
         return metrics, {"metrics": series}
 
     def load_policy(self, task, run_dir):
         """The wave as a policy of the task: the next command at each call, whatever the observation."""
         del run_dir
-        commands = iter(self.normalized_commands(task.control_times()))
+        commands = iter(self.normalized_commands(task.command_times()))
         return lambda observation: np.array([next(commands)], dtype=np.float32)
 
 
 def square_wave_sweep(task, frequencies_hz: list[float]) -> dict[str, np.ndarray]:
     """Mean speed of the task under square waves of amplitude Φ at each frequency (the open-loop reference)."""
     speeds = [
-        task.evaluate_open_loop(Waveform("square", f).normalized_commands(task.control_times()))[0]["mean_speed"]
+        task.evaluate_open_loop(Waveform("square", f).normalized_commands(task.command_times()))[0]["mean_speed"]
         for f in frequencies_hz
     ]
     return {"frequency_hz": np.asarray(frequencies_hz, dtype=float), "mean_speed": np.asarray(speeds)}

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -74,7 +75,7 @@ def fit_command(args: argparse.Namespace) -> int:
                 f"Cd = {result.params['Cd']['value']:.4g} kg/m",
             )
     except FitError as exc:
-        print(f"bioswim: {exc}", flush=True)
+        print(f"bioswim: fit failed: {exc}", file=sys.stderr, flush=True)
         return 1
     write_fit(args.out, result, args.table.name, draw, base=args.robot)
     for name, p in result.params.items():

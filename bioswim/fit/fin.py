@@ -32,7 +32,7 @@ class FitError(RuntimeError):
 
 @dataclass
 class FitResult:
-    """Fitted parameters {name: (value, stderr, min, max)}, the residual and what the fit saw."""
+    """Fitted parameters {name: {value, stderr, min, max}}, the residual, the samples and the fitted curves."""
 
     params: dict[str, dict[str, float | None]]
     residual_rms: float

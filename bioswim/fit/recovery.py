@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Annotated, Literal
 
 import numpy as np
+from pydantic import Field, PositiveFloat
 
 from bioswim.fit.fin import fit_fin
 from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
@@ -20,10 +22,10 @@ class FitRecovery:
 
     def __init__(
         self,
-        values: dict[str, float] | None = None,
-        noise_deg: float = 0.5,
-        duration_s: float = 20.0,
-        substeps: int = 4,
+        values: dict[Literal["lambda", "Omega", "Delta", "omega0", "xi", "Ct", "Cd"], PositiveFloat] | None = None,
+        noise_deg: Annotated[float, Field(ge=0)] = 0.5,
+        duration_s: Annotated[float, Field(ge=4)] = 20.0,
+        substeps: Annotated[int, Field(ge=1, le=100)] = 4,
     ) -> None:
         self.values = {**PAPER_VALUES, **(values or {})}
         self.noise_deg = noise_deg

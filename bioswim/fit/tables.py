@@ -32,6 +32,8 @@ def read_table(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
         table = pd.read_csv(path)
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot be read: {exc.strerror}") from None
     except pd.errors.EmptyDataError:
         raise ConfigError(f"{path}: the file is empty; expected columns {', '.join(columns)}") from None
     except (pd.errors.ParserError, UnicodeDecodeError) as exc:

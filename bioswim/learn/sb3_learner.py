@@ -63,7 +63,10 @@ class SB3Learner:
     def check_config(cls, algo: dict[str, Any], robot: dict[str, Any]) -> None:
         """Reject hyperparameters that the SB3 algorithm does not take."""
         del robot
-        allowed = set(inspect.signature(import_target(algo["algorithm"])).parameters) - SET_BY_BIOSWIM
+        algorithm = import_target(algo["algorithm"])
+        if not (inspect.isclass(algorithm) and hasattr(algorithm, "learn")):
+            raise ConfigError(f"algo.algorithm={algo['algorithm']!r}: not an SB3-style algorithm class")
+        allowed = set(inspect.signature(algorithm).parameters) - SET_BY_BIOSWIM
         for name in algo["hyperparameters"] or {}:
             if name not in allowed:
                 raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(sorted(allowed))}")
@@ -153,4 +156,6 @@ def policy_of(model, normalizer=None):
 def load_model(run_dir: Path, algorithm: str = "stable_baselines3.PPO", best: bool = True, device: str = "cpu"):
     """The model a learned run saved (its best evaluated one by default), ready to `predict`."""
     path = run_dir / ("best_model.zip" if best else "model.zip")
+    if not path.is_file():
+        raise ConfigError(f"{run_dir}: no {path.name}; the run did not finish learning")
     return import_target(algorithm).load(path, device=device)

@@ -86,8 +86,12 @@ class SwimSpeed(gym.Env):
             raise ConfigError(f"task.transient_s={transient:g} must be shorter than task.episode_s={episode:g}")
 
     def control_times(self) -> np.ndarray:
-        """Times (s) at the end of each control step of an episode."""
+        """Times (s) at the end of each control step of an episode (when its state is read)."""
         return self.control_dt_s * np.arange(1, self.episode_steps + 1)
+
+    def command_times(self) -> np.ndarray:
+        """Times (s) at the start of each control step, from which its command is held."""
+        return self.control_dt_s * np.arange(self.episode_steps)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """Start an episode with the fish at rest."""
@@ -156,10 +160,11 @@ class SwimSpeed(gym.Env):
         """Mean speed, bang-bang fraction, thrust and fin amplitude after the transient; the command's frequency."""
         times = self.control_times()[: len(commands)]
         position, _, fin, _, _, thrust = states.T
-        after = times >= self.transient_s
+        after = times >= self.transient_s  # states read after the transient
+        commanded_after = self.command_times()[: len(commands)] >= self.transient_s - 1e-9
         return {
             "mean_speed": mean_speed(position, times, self.transient_s),
-            "bang_bang_fraction": bang_bang_fraction(commands[after]),
+            "bang_bang_fraction": bang_bang_fraction(commands[commanded_after]),
             "mean_thrust_n": float(np.mean(thrust[after]) * self.robot.mass_kg),
             "fin_amplitude_deg": float(np.degrees(np.max(np.abs(fin[after])))),
             "dominant_frequency_hz": dominant_frequency(commands, self.control_dt_s),

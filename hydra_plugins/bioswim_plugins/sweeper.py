@@ -3,16 +3,12 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
 
 from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 
 
 class BioswimSweeper(BasicSweeper):
     """Expands sweeps as the basic sweeper does; `bioswim run` has composed and validated every job before."""
-
-    def __init__(self, max_batch_size: int | None, params: dict[str, Any] | None = None) -> None:
-        super().__init__(max_batch_size=max_batch_size, params=params)
 
     def validate_batch_is_legal(self, batch: Sequence[Sequence[str]]) -> None:
         """Skip Hydra's per-job composition check: `bioswim.plan` validated each job before launch."""

@@ -50,6 +50,16 @@ class Figure(Strict):
     plot: Callable_
 
 
+def check_sweep(sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
+    """A sweep names each key with at least one value, and leaves the seeds to `seeds`."""
+    for key, values in sweep.items():
+        if not values:
+            raise ValueError(f"sweep of {key} has no values; give at least one")
+    if "seed" in sweep:
+        raise ValueError("seeds are given as `seeds: [...]`, not in the sweep")
+    return sweep
+
+
 class Profile(Strict):
     """What a profile changes: sweep keys it replaces, fixed overrides it adds, the seeds it runs."""
 
@@ -57,6 +67,11 @@ class Profile(Strict):
     overrides: dict[str, Scalar | list[Scalar]] = {}
     seeds: list[int] | None = None
     description: str = ""
+
+    @field_validator("sweep")
+    @classmethod
+    def _sweep_is_valid(cls, sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
+        return check_sweep(sweep)
 
 
 class StudySpec(Strict):
@@ -79,13 +94,8 @@ class StudySpec(Strict):
 
     @field_validator("sweep")
     @classmethod
-    def _sweeps_have_values(cls, sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
-        for key, values in sweep.items():
-            if not values:
-                raise ValueError(f"sweep of {key} has no values; give at least one")
-        if "seed" in sweep:
-            raise ValueError("seeds are given as `seeds: [...]`, not in the sweep")
-        return sweep
+    def _sweep_is_valid(cls, sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
+        return check_sweep(sweep)
 
     @field_validator("seeds")
     @classmethod
@@ -102,9 +112,6 @@ class StudySpec(Strict):
             allowed = ", ".join(["full", *self.profiles])
             raise ConfigError(f"profile={profile}: study {self.name} has no such profile; allowed: {allowed}")
         change = self.profiles[profile]
-        for key, values in change.sweep.items():
-            if not values:
-                raise ConfigError(f"study {self.name}: profiles.{profile}.sweep.{key} has no values")
         return self.model_copy(
             update={
                 "sweep": {**self.sweep, **change.sweep},

@@ -80,9 +80,10 @@ def test_ppo_learns_to_swim_faster_than_a_random_policy_and_reloads(tmp_path):
     assert metrics["episode_return"] > random_policy_return(fish_task(episode_s=8.0, transient_s=4.0)) + 5.0
     assert list(tables) == ["metrics", "episode", "reference"]
     assert tables["metrics"]["env_steps"][-1] >= 20_480
-    model = load_model(tmp_path)
+    model = load_model(tmp_path, "stable_baselines3.PPO")
     observation, _ = task.reset(seed=0)
-    again = load_model(tmp_path)
+    (tmp_path / "config.yaml").write_text("algo:\n  algorithm: stable_baselines3.PPO\n")
+    again = load_model(tmp_path)  # the algorithm read from the run's config
     for _ in range(50):
         action, _ = model.predict(observation, deterministic=True)
         np.testing.assert_array_equal(action, again.predict(observation, deterministic=True)[0])

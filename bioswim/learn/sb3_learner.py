@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import numpy as np
+import yaml
 from pydantic import Field
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
@@ -153,8 +154,16 @@ def policy_of(model, normalizer=None):
     return lambda observation: model.predict(normalizer.normalize_obs(observation), deterministic=True)[0]
 
 
-def load_model(run_dir: Path, algorithm: str = "stable_baselines3.PPO", best: bool = True, device: str = "cpu"):
-    """The model a learned run saved (its best evaluated one by default), ready to `predict`."""
+def load_model(run_dir: Path, algorithm: str | None = None, best: bool = True, device: str = "cpu"):
+    """The model a learned run saved (its best evaluated one by default), ready to `predict`.
+
+    The algorithm class is the run's own (`algo.algorithm` of its config.yaml) unless given.
+    """
+    if algorithm is None:
+        config = Path(run_dir) / "config.yaml"
+        if not config.is_file():
+            raise ConfigError(f"{run_dir}: no config.yaml to tell the algorithm; give algorithm=")
+        algorithm = yaml.safe_load(config.read_text())["algo"]["algorithm"]
     path = run_dir / ("best_model.zip" if best else "model.zip")
     if not path.is_file():
         raise ConfigError(f"{run_dir}: no {path.name}; the run did not finish learning")

@@ -7,10 +7,11 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import bioswim  # noqa: F401
-from bioswim.analysis.gait import compare_to_square_sweep, dominant_frequency
+from bioswim.control.waveform import compare_to_square_sweep
 from bioswim.learn.sb3_learner import SB3Learner, load_model
 from bioswim.learn.vec_env import BatchedVecEnv
 from bioswim.robots.fish_ode import FishODE
+from bioswim.tasks.gait_metrics import dominant_frequency
 from bioswim.tasks.swim_speed import SwimSpeed
 
 

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from bioswim.analysis.gait import bang_bang_fraction, mean_speed
 from bioswim.control.waveform import Waveform, unit_wave
+from bioswim.tasks.gait_metrics import bang_bang_fraction, mean_speed
 
 
 def test_waves_at_quarter_periods():

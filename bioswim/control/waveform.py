@@ -59,3 +59,16 @@ def square_wave_sweep(task, frequencies_hz: list[float]) -> dict[str, np.ndarray
         for f in frequencies_hz
     ]
     return {"frequency_hz": np.asarray(frequencies_hz, dtype=float), "mean_speed": np.asarray(speeds)}
+
+
+def compare_to_square_sweep(mean_speed_m_s: float, frequency_hz: float, sweep: dict[str, np.ndarray]) -> dict:
+    """A learned gait against the best square wave of a sweep of the same task: speed and frequency ratios."""
+    speeds = np.asarray(sweep["mean_speed"], dtype=float)
+    best = int(np.argmax(speeds))
+    best_frequency = float(np.asarray(sweep["frequency_hz"], dtype=float)[best])
+    return {
+        "best_square_speed": float(speeds[best]),
+        "best_square_frequency_hz": best_frequency,
+        "speed_ratio_to_best_square": float(mean_speed_m_s / speeds[best]),
+        "frequency_ratio_to_best_square": float(frequency_hz / best_frequency),
+    }

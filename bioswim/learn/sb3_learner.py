@@ -12,9 +12,8 @@ import yaml
 from pydantic import Field
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from bioswim.analysis.gait import compare_to_square_sweep
 from bioswim.config import import_target
-from bioswim.control.waveform import square_wave_sweep
+from bioswim.control.waveform import compare_to_square_sweep, square_wave_sweep
 from bioswim.errors import ConfigError
 from bioswim.learn.callbacks import PeriodicEvaluation
 from bioswim.learn.vec_env import BatchedVecEnv

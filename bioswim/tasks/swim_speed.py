@@ -12,11 +12,11 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from pydantic import Field
 
-from bioswim.analysis.gait import bang_bang_fraction, dominant_frequency, mean_speed
 from bioswim.errors import ConfigError
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.fish_ode import BatchIntegrator, FishODE
 from bioswim.tasks.fish_drawing import FishDrawing
+from bioswim.tasks.gait_metrics import bang_bang_fraction, dominant_frequency, mean_speed
 
 Positive = Annotated[float, Field(gt=0)]
 READOUTS = ("position", "forward_speed", "fin_angle", "fin_rate", "servo_angle", "thrust_per_mass")

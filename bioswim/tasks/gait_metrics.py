@@ -1,4 +1,4 @@
-"""Gait metrics computed from a command or state sequence."""
+"""Gait metrics of an episode, from its command or state sequence: what a task measures."""
 
 from __future__ import annotations
 
@@ -31,16 +31,3 @@ def dominant_frequency(commands: np.ndarray, dt_s: float, oversample: int = 16) 
     spectrum = np.abs(np.fft.rfft(signal * np.hanning(signal.size), n=n))
     spectrum[0] = 0.0
     return float(np.fft.rfftfreq(n, dt_s)[np.argmax(spectrum)])
-
-
-def compare_to_square_sweep(mean_speed_m_s: float, frequency_hz: float, sweep: dict[str, np.ndarray]) -> dict:
-    """A learned gait against the best square wave of a sweep of the same task: speed and frequency ratios."""
-    speeds = np.asarray(sweep["mean_speed"], dtype=float)
-    best = int(np.argmax(speeds))
-    best_frequency = float(np.asarray(sweep["frequency_hz"], dtype=float)[best])
-    return {
-        "best_square_speed": float(speeds[best]),
-        "best_square_frequency_hz": best_frequency,
-        "speed_ratio_to_best_square": float(mean_speed_m_s / speeds[best]),
-        "frequency_ratio_to_best_square": float(frequency_hz / best_frequency),
-    }

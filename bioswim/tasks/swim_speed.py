@@ -25,6 +25,31 @@ READOUTS = ("position", "forward_speed", "fin_angle", "fin_rate", "servo_angle",
 DISCRETE_COMMANDS = np.array([-1.0, 0.0, 1.0])  # action i of the discrete task commands φc = DISCRETE_COMMANDS[i] Φ
 
 
+class SpeedOverWindow:
+    """The task's reward: forward speed over the last `steps` control steps (fewer at an episode's start).
+
+    Works for one fish (positions as floats) or many (arrays of shape (B,)).
+    """
+
+    def __init__(self, steps: int, dt_s: float, batch: int | None = None) -> None:
+        self.steps, self.dt_s = steps, dt_s
+        self.positions = np.zeros(steps if batch is None else (steps, batch))
+        self.count = 0
+
+    def reset(self) -> None:
+        """Start an episode at x = 0."""
+        self.positions[:] = 0.0
+        self.count = 0
+
+    def reward(self, position):
+        """Record the position after a step; the speed over the window that ends there."""
+        slot = self.count % self.steps
+        oldest = self.positions[slot].copy()  # a row of a 2-D array is a view
+        self.positions[slot] = position
+        self.count += 1
+        return (position - oldest) / (min(self.count, self.steps) * self.dt_s)
+
+
 class SwimSpeed(gym.Env):
     """Observation [x, x', α, α'], action giving φc ∈ [−Φ, Φ], reward the speed over the last second.
 
@@ -68,8 +93,7 @@ class SwimSpeed(gym.Env):
             speed = robot.speed_bound_m_s
             high = np.array([speed * episode_s, speed, np.pi, 1e3], dtype=np.float32)
             self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
-        self._positions = np.zeros(self.reward_window_steps)
-        self._steps = 0
+        self._reward = SpeedOverWindow(self.reward_window_steps, control_dt_s)
 
     @classmethod
     def check_config(cls, task: dict[str, Any], robot: dict[str, Any]) -> None:
@@ -97,8 +121,7 @@ class SwimSpeed(gym.Env):
         """Start an episode with the fish at rest."""
         super().reset(seed=seed)
         self.robot.reset(self.np_random)
-        self._positions[:] = 0.0
-        self._steps = 0
+        self._reward.reset()
         return self._observation(), {}
 
     def normalized_command(self, action) -> float:
@@ -111,14 +134,8 @@ class SwimSpeed(gym.Env):
         """Hold the action's command for one control step; reward is the mean speed over the last reward window."""
         command = self.normalized_command(action) * self.amplitude_rad
         self.robot.step(command, self.nstep)
-        slot = self._steps % self.reward_window_steps
-        oldest = self._positions[slot]
-        position = self.robot.position()
-        self._positions[slot] = position
-        self._steps += 1
-        window = min(self._steps, self.reward_window_steps)
-        reward = (position - oldest) / (window * self.control_dt_s)
-        truncated = self._steps >= self.episode_steps
+        reward = float(self._reward.reward(self.robot.position()))
+        truncated = self._reward.count >= self.episode_steps
         return self._observation(), reward, False, truncated, {"command_rad": command}
 
     def _observation(self) -> np.ndarray:
@@ -217,8 +234,7 @@ class SwimSpeedVector(VectorEnv):
 
     def _reset_state(self) -> None:
         self._fish = BatchIntegrator(self.task.robot.coefficients, self.num_envs)
-        self._positions = np.zeros((self.task.reward_window_steps, self.num_envs))
-        self._steps = 0
+        self._reward = SpeedOverWindow(self.task.reward_window_steps, self.task.control_dt_s, self.num_envs)
         self._ended = False
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -244,13 +260,8 @@ class SwimSpeedVector(VectorEnv):
                 self._fish.step(commands)
         if not np.all(np.abs(self._fish.speed) <= self._speed_bound):
             raise Diverged(f"a forward speed left the bound ±{self._speed_bound} m/s or is not finite")
-        slot = self._steps % task.reward_window_steps
-        oldest = self._positions[slot].copy()
-        self._positions[slot] = self._fish.position
-        self._steps += 1
-        window = min(self._steps, task.reward_window_steps)
-        rewards = (self._fish.position - oldest) / (window * task.control_dt_s)
-        self._ended = self._steps >= task.episode_steps
+        rewards = self._reward.reward(self._fish.position.copy())
+        self._ended = self._reward.count >= task.episode_steps
         terminated = np.zeros(self.num_envs, dtype=bool)
         truncated = np.full(self.num_envs, self._ended)
         return self._observations(), rewards, terminated, truncated, {}

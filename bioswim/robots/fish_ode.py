@@ -17,6 +17,7 @@ Heun's method. So the fin's frequency and damping do not depend on the step size
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Annotated
@@ -49,7 +50,8 @@ class FishCoefficients:
     ramp: tuple[float, float]
 
 
-def fin_step_matrices(omega0: float, xi: float, step: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+@functools.lru_cache(maxsize=256)  # a sweep builds many fish with the same fin (and a 4×4 expm is 2 ms)
+def fin_step_matrices(omega0: float, xi: float, step: float) -> tuple[tuple, tuple, tuple]:
     """Exact one-step update of the fin oscillator for a fin command that is linear over the step."""
     generator = np.zeros((4, 4))
     generator[0, 1] = step
@@ -58,7 +60,7 @@ def fin_step_matrices(omega0: float, xi: float, step: float) -> tuple[np.ndarray
     generator[1, 2] = omega0**2 * step
     generator[2, 3] = 1.0
     flow = expm(generator)
-    return flow[:2, :2], flow[:2, 2], flow[:2, 3]
+    return tuple(map(tuple, flow[:2, :2].tolist())), tuple(flow[:2, 2].tolist()), tuple(flow[:2, 3].tolist())
 
 
 class FishODE:
@@ -94,9 +96,9 @@ class FishODE:
             drag_over_mass=drag_coefficient / mass_kg,
             flow_speed=flow_speed_m_s,
             step=timestep_s,
-            transition=tuple(map(tuple, transition.tolist())),
-            hold=tuple(hold.tolist()),
-            ramp=tuple(ramp.tolist()),
+            transition=transition,
+            hold=hold,
+            ramp=ramp,
         )
         self.reset()
 

@@ -1,8 +1,8 @@
 # Seed 001, Fig. 10: DroQ (SAC whose critics have dropout 0.05 and layer norm, 20 critic updates per env
 # step) on the true state, for Φ = 20° and 30°. The paper: it learns quickly to oscillate the fin and swim.
 # Each run compares its best evaluated episode with square waves on the same task.
-# Full profile on this machine (2 cores): about 9 minutes a run (3,500 env steps at ≈ 7 steps/s),
-# 2 amplitudes × 3 seeds ≈ 55 minutes.
+# Full profile on this machine (2 cores): about 26 minutes a run measured (3,500 env steps at 4.2 steps/s with
+# the CPU shared; REFERENCE.md says 7 steps/s), 2 amplitudes × 3 seeds ≈ 2.5 hours.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 10
 description: DroQ (UTD 20, dropout critics) reaches the best square wave's speed for Φ = 20° and 30°

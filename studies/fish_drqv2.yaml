@@ -1,7 +1,7 @@
 # Seed 001, Fig. 5 (red circle) and 6b: DrQ-v2 from pixels, the simulator's top view (Fig. 4) at 84 × 84,
 # 3 stacked frames. The paper: it learns near the optimum. `full` is the paper's network, sized for a GPU
 # (about 0.5 updates/s on this CPU: days); `profile=cpu` is the reduced encoder of algo=drqv2_cpu, with
-# which the claim is checked on this machine: about an hour a seed (50k env steps, ≈ 7 updates/s), 3 seeds.
+# which the claim is checked on this machine: about 1.5 hours a seed (50k env steps, ≈ 7 updates/s), 3 seeds.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 5, 6b
 description: DrQ-v2 from pixels of the simulator's drawing swims near the best square wave

@@ -1,5 +1,5 @@
 # DroQ (seed 001, Fig. 10): SAC whose critics have dropout and layer norm, 20 critic updates per env step.
-# About 7 env steps/s on this CPU: 3,500 steps take about 9 minutes.
+# 4.2 env steps/s measured on this CPU (shared): 3,500 steps take about 14–26 minutes.
 _target_: bioswim.learn.sb3_learner.SB3Learner
 algorithm: bioswim.learn.droq.DroQ  # SAC with DroQ's critics (bioswim/learn/droq.py), in SB3's style
 policy: MlpPolicy  # DroQPolicy

@@ -60,13 +60,14 @@ def run_parser() -> argparse.ArgumentParser:
 
 
 def list_command(config_dirs: list[Path]) -> int:
-    """Print every study: name, paper file, figure, description."""
+    """Print every study: name, paper file, figure, description and its profiles."""
     from bioswim.study_spec import list_studies, load_study
 
     specs = [load_study(path) for path in list_studies(config_dirs).values()]
     width = max((len(s.name) for s in specs), default=0)
     for spec in specs:
-        print(f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}")
+        profiles = ", ".join(["full", *spec.profiles])
+        print(f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}  [profiles: {profiles}]")
     return 0
 
 

@@ -178,18 +178,18 @@ def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs
             try:
                 cfg = composer.compose(job)
             except MissingConfigException as exc:
-                raise ConfigError(_missing_config_message(exc)) from None
+                raise ConfigError(_missing_config_message(exc, config_dirs)) from None
             except (ConfigCompositionException, OmegaConfBaseException, HydraException) as exc:
                 raise ConfigError(_composition_message(exc, job, composer)) from None
             validate_run_config(cfg)
 
 
-def _missing_config_message(exc: MissingConfigException) -> str:
+def _missing_config_message(exc: MissingConfigException, config_dirs: list[Path]) -> str:
     """'unknown robot 'x'; allowed: ...' from Hydra's message about a missing config."""
     text = str(exc)
     for group in GROUPS:
         if f"'{group}/" in text:
-            options = sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+            options = sorted({p.stem for d in [CONF_DIR, *config_dirs] for p in (d / group).glob("*.yaml")})
             name = text.split(f"'{group}/", 1)[1].split("'", 1)[0]
             return f"unknown {group} {name!r}; allowed: {', '.join(options)}"
     return text.splitlines()[0]

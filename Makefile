@@ -42,6 +42,7 @@ bench: $(STAMP) ## measure throughput and overheads (prints the figures the issu
 	$(BIN)/python bench/fish_speed_study.py
 	$(BIN)/python bench/fish_pixels.py
 	$(BIN)/python bench/fish_learning.py
+	$(BIN)/python bench/fit_fin.py
 
 clean: ## remove outputs/ and caches (keeps .venv)
 	rm -rf outputs multirun .pytest_cache .ruff_cache .hypothesis

@@ -26,6 +26,13 @@ FIN_PARAMETERS = {
 }
 
 
+# every fitted name (fit.json) → its FishODE keyword
+ROBOT_KEYS = {name: keyword for name, (keyword, *_) in FIN_PARAMETERS.items()} | {
+    "Ct": "thrust_coefficient",
+    "Cd": "drag_coefficient",
+}
+
+
 class FitError(RuntimeError):
     """A fit that did not converge; the message is lmfit's."""
 

@@ -15,14 +15,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from bioswim.config import CONF_DIR
-from bioswim.fit.fin import FIN_PARAMETERS, FitResult
+from bioswim.fit.fin import ROBOT_KEYS, FitResult
 from bioswim.records import json_safe, write_atomic
 
-# fit.json name → FishODE keyword
-ROBOT_KEYS = {name: keyword for name, (keyword, *_) in FIN_PARAMETERS.items()} | {
-    "Ct": "thrust_coefficient",
-    "Cd": "drag_coefficient",
-}
 BASE_ROBOT = CONF_DIR / "robot" / "fish_ode.yaml"
 
 

@@ -136,8 +136,7 @@ def launch_hydra(hydra_argv: list[str], config_dirs: list[Path]) -> None:
 
 def print_outcome(study_dir: Path, outcome) -> None:
     """The claims table and where the study folder is."""
-    counts = ", ".join(f"{n} {status}" for status, n in outcome.counts().items())
-    print(f"\n{outcome.spec.name}: {len(outcome.summary)} runs ({counts}) in {study_dir}")
+    print(f"\n{outcome.spec.name}: {outcome.counts_text()} in {study_dir}")
     width = max((len(c["id"]) for c in outcome.claims), default=5)
     for claim in outcome.claims:
         print(f"  {'HOLDS' if claim['ok'] else 'FAILS'}  {claim['id']:<{width}}  {claim['text']}")

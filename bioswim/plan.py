@@ -19,11 +19,9 @@ from omegaconf.errors import OmegaConfBaseException
 from bioswim.compose import JobComposer, parse_all, parse_override
 from bioswim.config import COMPONENTS, CONF_DIR, validate_run_config
 from bioswim.errors import ConfigError
-from bioswim.records import write_atomic
+from bioswim.records import PLAN, STUDY_COPY, write_atomic
 from bioswim.study_spec import StudySpec, find_study, hydra_value, load_study
 
-PLAN = "sweep.json"
-STUDY_COPY = "study.yaml"
 GROUPS = ("robot", "task", "algo", "profile")
 
 

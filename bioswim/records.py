@@ -15,6 +15,8 @@ import numpy as np
 RESULT = "result.json"
 CONFIG = "config.yaml"
 COMMAND = "command.txt"
+PLAN = "sweep.json"  # study folder: the plan of the last sweep (profile, command, the runs expected)
+STUDY_COPY = "study.yaml"  # study folder: the study file as it was run
 STATUSES = ("ok", "failed", "diverged")
 UMASK = os.umask(0o022)
 os.umask(UMASK)

@@ -18,8 +18,7 @@ import yaml
 from bioswim.analysis.claims import ClaimResult
 from bioswim.config import import_target
 from bioswim.errors import ConfigError
-from bioswim.plan import PLAN, STUDY_COPY
-from bioswim.records import json_safe, read_result, write_atomic
+from bioswim.records import PLAN, STUDY_COPY, json_safe, read_result, write_atomic
 from bioswim.study_spec import StudySpec, load_study
 
 SUMMARY = "summary.csv"
@@ -52,6 +51,11 @@ class StudyOutcome:
         """Runs by status."""
         return {str(k): int(v) for k, v in self.summary["status"].value_counts().sort_index().items()}
 
+    def counts_text(self) -> str:
+        """'9 runs (1 failed, 8 ok)'."""
+        by_status = ", ".join(f"{n} {status}" for status, n in self.counts().items())
+        return f"{len(self.summary)} runs ({by_status})"
+
     def all_ok(self) -> bool:
         """True when every planned run finished `ok`."""
         return bool((self.summary["status"] == "ok").all()) and not self.summary.empty
@@ -63,9 +67,8 @@ def column_names(keys: list[str]) -> dict[str, str]:
     return {k: (leaf if leaves.count(leaf) == 1 else k) for k, leaf in zip(keys, leaves, strict=True)}
 
 
-def collect(study_dir: Path) -> pd.DataFrame:
+def collect(study_dir: Path, plan: dict[str, Any]) -> pd.DataFrame:
     """One row per planned run: swept keys, seed, status, final metrics (tidy; sorted by the swept keys)."""
-    plan = json.loads((study_dir / PLAN).read_text())
     rows = []
     for name in plan["runs"]:
         result = read_result(study_dir / "runs" / name)
@@ -113,11 +116,12 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
         raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
     try:
-        name = json.loads((study_dir / PLAN).read_text())["study"]
+        plan = json.loads((study_dir / PLAN).read_text())
+        name = plan["study"]
     except (ValueError, KeyError, TypeError):
         raise ConfigError(f"{study_dir / PLAN}: not a bioswim sweep record") from None
     spec = load_study(study_dir / STUDY_COPY, name=name)
-    summary = collect(study_dir)
+    summary = collect(study_dir, plan)
     write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
     write_atomic(study_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
@@ -125,7 +129,7 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     for figure in spec.figures:
         import_target(figure.plot.target)(records, study_dir / FIGURES / figure.file, **figure.plot.kwargs())
     outcome = StudyOutcome(spec, summary, claims)
-    write_atomic(study_dir / REPORT, render_report(study_dir, outcome))
+    write_atomic(study_dir / REPORT, render_report(plan, outcome))
     return outcome
 
 
@@ -134,14 +138,13 @@ def repr_float(value: float) -> str:
     return repr(float(value))
 
 
-def render_report(study_dir: Path, outcome: StudyOutcome) -> str:
+def render_report(plan: dict[str, Any], outcome: StudyOutcome) -> str:
     """report.md: what was run, the claims (paper vs measured, verdict), tables and figures."""
-    spec, plan = outcome.spec, json.loads((study_dir / PLAN).read_text())
-    counts = ", ".join(f"{n} {status}" for status, n in outcome.counts().items())
+    spec = outcome.spec
     lines = [
         f"# {spec.name}: {spec.description}",
         "",
-        f"Paper: `{spec.paper}`, {spec.figure}. Profile: `{plan['profile']}`. Runs: {len(outcome.summary)} ({counts}).",
+        f"Paper: `{spec.paper}`, {spec.figure}. Profile: `{plan['profile']}`. {outcome.counts_text()}.",
         "",
         f"Command: `{' '.join(plan['command'])}`",
         "",

@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from bioswim.errors import ConfigError
-from bioswim.fit.commands import add_fit_parser, fit_command
+from bioswim.fit.parser import add_fit_parser
 
 USAGE = """\
 bioswim list                               the studies, with their paper and figure
@@ -49,6 +49,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
         if args.command == "fit":
+            from bioswim.fit.commands import fit_command
+
             return fit_command(args)
         if args.command == "reproduce":
             return reproduce_command(args.studies, args.outputs, args.config_dir)

@@ -1,11 +1,13 @@
-"""`bioswim fit fin|thrust|drag|synthesize`: from recorded tables to fit.json, robot.yaml and a figure."""
+"""`bioswim fit fin|thrust|drag|synthesize`: from recorded tables to fit.json, robot.yaml and a figure.
+
+Its parser is in bioswim/fit/parser.py, so that the CLI imports this (and lmfit) only for `bioswim fit`.
+"""
 
 from __future__ import annotations
 
 import argparse
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 
@@ -18,28 +20,11 @@ from bioswim.fit.thrust_drag import fit_drag, fit_thrust, thrust_regressor
 from bioswim.records import write_atomic
 
 
-def add_fit_parser(commands) -> None:
-    """The `fit` subcommand and its four actions."""
-    fit = commands.add_parser("fit", help="fit the fish model to recorded traces (lmfit)")
-    actions = fit.add_subparsers(dest="action", required=True)
-    for name, what in (("fin", "fin-angle traces"), ("thrust", "mean thrust"), ("drag", "drag against speed")):
-        action = actions.add_parser(name, help=f"fit to {what}")
-        action.add_argument("table", type=Path, help="the CSV table (see the README for its columns)")
-        action.add_argument("--out", type=Path, required=True, help="folder for fit.json, robot.yaml, figure.png")
-        action.add_argument("--robot", type=Path, default=BASE_ROBOT, help="robot entry the fitted values go into")
-        if name == "fin":
-            action.add_argument("--substeps", type=int, default=4, help="integration steps per sampling interval")
-    synth = actions.add_parser("synthesize", help="write traces, thrust and drag tables from known parameters")
-    synth.add_argument("--out", type=Path, required=True, help="folder for traces.csv, thrust.csv, drag.csv")
-    synth.add_argument("--params", default="", help="NAME=VALUE,... of lambda Omega Delta omega0 xi Ct Cd (SI)")
-    synth.add_argument("--noise-deg", type=float, default=0.5, help="std of the fin-angle noise (deg)")
-    synth.add_argument("--seed", type=int, default=0, help="seed of the noise")
-
-
 def fit_command(args: argparse.Namespace) -> int:
     """Run one `bioswim fit` action; 1 when the fit does not converge (nothing written), else 0."""
     if args.action == "synthesize":
         return synthesize_command(args)
+    args.robot = args.robot or BASE_ROBOT
     if not args.robot.is_file():
         raise ConfigError(f"--robot {args.robot}: no such file")
     try:

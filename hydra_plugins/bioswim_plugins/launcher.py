@@ -45,14 +45,10 @@ class LocalLauncher(Launcher):
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
         """Run every job in turn; print a progress line every few seconds."""
-        assert self.config is not None and self.hydra_context is not None
+        assert self.config is not None
         setup_globals()
-        loader, master = self.hydra_context.config_loader, self.config
-        composer = JobComposer(
-            compose_groups=lambda groups: loader.load_sweep_config(master, groups),
-            group_exists=loader.repository.group_exists,
-        )
-        Path(str(master.hydra.sweep.dir)).mkdir(parents=True, exist_ok=True)
+        composer = self.composer()
+        Path(str(self.config.hydra.sweep.dir)).mkdir(parents=True, exist_ok=True)
         jobs = [(initial_job_idx + offset, list(overrides)) for offset, overrides in enumerate(job_overrides)]
         if self.n_jobs > 1 and len(jobs) > 1:
             return self._launch_forked(composer, jobs)
@@ -67,20 +63,38 @@ class LocalLauncher(Launcher):
             HydraConfig.instance().cfg = saved
         return returns
 
+    def composer(self) -> JobComposer:
+        """A composer of this sweep's jobs: Hydra composes once per set of config-group choices."""
+        assert self.config is not None and self.hydra_context is not None
+        loader, master = self.hydra_context.config_loader, self.config
+        return JobComposer(
+            compose_groups=lambda groups: loader.load_sweep_config(master, groups),
+            group_exists=loader.repository.group_exists,
+        )
+
+    def run_chunk(self, composer: JobComposer, jobs: list[tuple[int, list[str]]]) -> list[tuple[int, JobReturn]]:
+        """Run jobs in turn (in a worker process); their returns, lightened for the trip back (no configs)."""
+        out = []
+        for index, overrides in jobs:
+            ret = self._run_one(composer, overrides, index)
+            light = JobReturn(ret.overrides, task_name=ret.task_name, status=ret.status)
+            light._return_value = ret._return_value  # a value, or the exception the run raised
+            out.append((index, light))
+        return out
+
     def _launch_forked(self, composer: JobComposer, jobs: list[tuple[int, list[str]]]) -> list[JobReturn]:
         """Run the jobs in chunks on n_jobs forked workers; their returns in the jobs' order."""
         global _FORKED  # read by the forked workers, which inherit this process's memory
         _FORKED = (self, composer)
-        chunk = max(1, len(jobs) // (4 * self.n_jobs))
-        chunks = [jobs[start : start + chunk] for start in range(0, len(jobs), chunk)]
+        chunks = chunks_of(jobs, 4 * self.n_jobs)
         progress = Progress(len(jobs), self.progress_every_s)
         returns: dict[int, JobReturn] = {}
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(self.n_jobs, mp_context=context) as pool:
             for future in as_completed([pool.submit(_run_chunk, part) for part in chunks]):
-                for index, ret in future.result():
-                    returns[index] = ret
-                progress.done(chunk)
+                done = future.result()
+                returns.update(done)
+                progress.done(len(done))
         return [returns[index] for index, _ in jobs]
 
     def _run_one(self, composer: JobComposer, overrides: list[str], index: int) -> JobReturn:
@@ -133,20 +147,17 @@ class Progress:
             self.last = time.monotonic()
 
 
+def chunks_of(jobs: list, parts: int) -> list[list]:
+    """The jobs cut, in order, into about `parts` chunks of equal size (a worker takes one chunk at a time)."""
+    size = max(1, len(jobs) // parts)
+    return [jobs[start : start + size] for start in range(0, len(jobs), size)]
+
+
 _FORKED: tuple[LocalLauncher, JobComposer] | None = None
 
 
 def _run_chunk(jobs: list[tuple[int, list[str]]]) -> list[tuple[int, JobReturn]]:
-    """In a forked worker: run a chunk of jobs; their returns, lightened for the trip back (no configs)."""
+    """In a forked worker: run a chunk of jobs with the launcher and composer it inherited."""
     assert _FORKED is not None
     launcher, composer = _FORKED
-    out = []
-    for index, overrides in jobs:
-        ret = launcher._run_one(composer, overrides, index)
-        out.append(
-            (
-                index,
-                JobReturn(ret.overrides, task_name=ret.task_name, status=ret.status, _return_value=ret._return_value),
-            )
-        )
-    return out
+    return launcher.run_chunk(composer, jobs)

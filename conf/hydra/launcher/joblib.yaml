@@ -1,14 +1,10 @@
-# Local parallel runs in worker processes (Hydra's joblib launcher, loky backend). Each worker composes its
-# jobs with Hydra; results are identical to sequential runs.
-_target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher  # Hydra's joblib launcher plugin
-n_jobs: -1  # concurrent jobs; -1: one per CPU core
-backend: null  # joblib backend; null: inferred from prefer/require (loky processes)
-prefer: processes  # processes or threads
-require: null  # null or sharedmem
-verbose: 0  # joblib progress messages when > 0
-timeout: null  # per-job timeout in seconds; null: none
-pre_dispatch: 2*n_jobs  # jobs dispatched ahead of the workers
-batch_size: auto  # jobs sent to a worker at once
-temp_folder: null  # where large arrays are memory-mapped
-max_nbytes: null  # array size that triggers memory-mapping
-mmap_mode: r  # how memory-mapped arrays are opened
+# Local parallel runs on joblib's worker processes (bioswim's joblib launcher, hydra_plugins/bioswim_plugins/
+# joblib_launcher.py): the jobs go to the workers in chunks, and each worker composes them as fast as the
+# default launcher does (Hydra's own joblib launcher composes every job afresh). Results are identical to
+# sequential runs; a killed worker loses nothing that had finished, and a rerun resumes.
+_target_: hydra_plugins.bioswim_plugins.joblib_launcher.JoblibLauncher  # the launcher class
+n_jobs: -1  # worker processes; -1: one per CPU core
+backend: loky  # joblib backend: loky (clean worker processes, a dead worker is noticed) or multiprocessing
+chunks_per_worker: 4  # the jobs are cut into n_jobs × this many chunks: fewer trips, still balanced
+verbose: 0  # joblib's own progress messages when > 0
+progress_every_s: 2.0  # seconds between bioswim's progress lines on stderr; 0 silences them

@@ -1,0 +1,81 @@
+"""Local parallel runs through joblib's worker processes (loky), each worker composing its jobs fast.
+
+Hydra's own joblib launcher composes every job afresh in the worker (two full compositions, tens of
+milliseconds each: slower than running short runs in turn). This one hands joblib the jobs in a few chunks per
+worker, and each worker runs its chunk through bioswim's composer, which composes once per set of config-group
+choices. loky starts clean worker processes and notices one that dies: a worker killed mid-way ends the sweep
+with an error, the records already finished stay, and a rerun resumes. Each worker uses one torch thread unless
+the algo asks for more (`algo.torch_threads`), and joblib caps the BLAS threads of each at cores / n_jobs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from hydra.core.singleton import Singleton
+from hydra.core.utils import JobReturn, setup_globals
+from hydra.plugins.launcher import Launcher
+from hydra.types import HydraContext, TaskFunction
+from omegaconf import DictConfig
+
+from hydra_plugins.bioswim_plugins.launcher import LocalLauncher, Progress, chunks_of
+
+
+def run_chunk_in_worker(
+    hydra_context: HydraContext,
+    task_function: TaskFunction,
+    config: DictConfig,
+    singleton_state: dict[Any, Any],
+    jobs: list[tuple[int, list[str]]],
+) -> list[tuple[int, JobReturn]]:
+    """In a joblib worker: restore Hydra's state as the parent had it, then run the chunk of jobs in turn."""
+    Singleton.set_state(singleton_state)
+    setup_globals()
+    runner = LocalLauncher(progress_every_s=0)
+    runner.setup(hydra_context=hydra_context, task_function=task_function, config=config)
+    return runner.run_chunk(runner.composer(), jobs)
+
+
+class JoblibLauncher(Launcher):
+    """The jobs in chunks on joblib's worker processes; their results in launch order."""
+
+    def __init__(
+        self, n_jobs: int = -1, backend: str = "loky", chunks_per_worker: int = 4, verbose: int = 0,
+        progress_every_s: float = 2.0,
+    ) -> None:  # fmt: skip
+        self.n_jobs = n_jobs
+        self.backend = backend
+        self.chunks_per_worker = max(1, int(chunks_per_worker))
+        self.verbose = verbose
+        self.progress_every_s = progress_every_s
+        self.config: DictConfig | None = None
+        self.hydra_context: HydraContext | None = None
+        self.task_function: TaskFunction | None = None
+
+    def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
+        """Keep what the launch needs."""
+        self.config, self.hydra_context, self.task_function = config, hydra_context, task_function
+
+    def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
+        """Run every job on the workers, printing a progress line every few seconds."""
+        from joblib import Parallel, delayed, effective_n_jobs
+
+        assert self.config is not None and self.hydra_context is not None and self.task_function is not None
+        setup_globals()
+        Path(str(self.config.hydra.sweep.dir)).mkdir(parents=True, exist_ok=True)
+        jobs = [(initial_job_idx + offset, list(overrides)) for offset, overrides in enumerate(job_overrides)]
+        workers = effective_n_jobs(self.n_jobs)
+        chunks = chunks_of(jobs, self.chunks_per_worker * workers)
+        state = Singleton.get_state()
+        parallel = Parallel(n_jobs=workers, backend=self.backend, verbose=self.verbose, return_as="generator_unordered")
+        progress = Progress(len(jobs), self.progress_every_s)
+        returns: dict[int, JobReturn] = {}
+        for done in parallel(
+            delayed(run_chunk_in_worker)(self.hydra_context, self.task_function, self.config, state, chunk)
+            for chunk in chunks
+        ):
+            returns.update(done)
+            progress.done(len(done))
+        return [returns[index] for index, _ in jobs]

@@ -10,6 +10,7 @@ the algo asks for more (`algo.torch_threads`), and joblib caps the BLAS threads 
 
 from __future__ import annotations
 
+import uuid
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -20,22 +21,34 @@ from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig
 
+from bioswim.compose import JobComposer
 from hydra_plugins.bioswim_plugins.launcher import LocalLauncher, Progress, chunks_of
 
 
 def run_chunk_in_worker(
+    launch_id: str,
     hydra_context: HydraContext,
     task_function: TaskFunction,
     config: DictConfig,
     singleton_state: dict[Any, Any],
     jobs: list[tuple[int, list[str]]],
 ) -> list[tuple[int, JobReturn]]:
-    """In a joblib worker: restore Hydra's state as the parent had it, then run the chunk of jobs in turn."""
-    Singleton.set_state(singleton_state)
-    setup_globals()
-    runner = LocalLauncher(progress_every_s=0)
-    runner.setup(hydra_context=hydra_context, task_function=task_function, config=config)
-    return runner.run_chunk(runner.composer(), jobs)
+    """In a joblib worker: restore Hydra's state as the parent had it, then run the chunk of jobs in turn.
+
+    A worker keeps the composer of the launch it last worked for, so its later chunks compose nothing again.
+    """
+    global _WORKER
+    if _WORKER is None or _WORKER[0] != launch_id:
+        Singleton.set_state(singleton_state)
+        setup_globals()
+        runner = LocalLauncher(progress_every_s=0)
+        runner.setup(hydra_context=hydra_context, task_function=task_function, config=config)
+        _WORKER = (launch_id, runner, runner.composer())
+    _, runner, composer = _WORKER
+    return runner.run_chunk(composer, jobs)
+
+
+_WORKER: tuple[str, LocalLauncher, JobComposer] | None = None  # in a worker: (launch id, runner, composer)
 
 
 class JoblibLauncher(Launcher):
@@ -68,12 +81,12 @@ class JoblibLauncher(Launcher):
         jobs = [(initial_job_idx + offset, list(overrides)) for offset, overrides in enumerate(job_overrides)]
         workers = effective_n_jobs(self.n_jobs)
         chunks = chunks_of(jobs, self.chunks_per_worker * workers)
-        state = Singleton.get_state()
+        state, launch_id = Singleton.get_state(), uuid.uuid4().hex
         parallel = Parallel(n_jobs=workers, backend=self.backend, verbose=self.verbose, return_as="generator_unordered")
         progress = Progress(len(jobs), self.progress_every_s)
         returns: dict[int, JobReturn] = {}
         for done in parallel(
-            delayed(run_chunk_in_worker)(self.hydra_context, self.task_function, self.config, state, chunk)
+            delayed(run_chunk_in_worker)(launch_id, self.hydra_context, self.task_function, self.config, state, chunk)
             for chunk in chunks
         ):
             returns.update(done)

@@ -19,11 +19,12 @@ def fish_task(**kwargs) -> SwimSpeed:
     return SwimSpeed(FishODE(), **{"amplitude_deg": 60.0, "episode_s": 2.0, "transient_s": 1.0, **kwargs})
 
 
+@pytest.mark.parametrize("observation", ["state", "state_command"])
 @pytest.mark.parametrize("action", ["continuous", "discrete"])
-def test_batched_vec_env_steps_like_sb3_dummy_vec_env(action):
+def test_batched_vec_env_steps_like_sb3_dummy_vec_env(action, observation):
     n = 4
-    batched = BatchedVecEnv(fish_task(action=action).vectorized(n))
-    dummy = DummyVecEnv([lambda: Monitor(fish_task(action=action)) for _ in range(n)])
+    batched = BatchedVecEnv(fish_task(action=action, observation=observation).vectorized(n))
+    dummy = DummyVecEnv([lambda: Monitor(fish_task(action=action, observation=observation)) for _ in range(n)])
     rng = np.random.default_rng(0)
     np.testing.assert_array_equal(batched.reset(), dummy.reset())
     for _ in range(250):  # past the end of the 100-step episodes, twice
@@ -42,6 +43,20 @@ def test_batched_vec_env_steps_like_sb3_dummy_vec_env(action):
                 assert bi["episode"]["l"] == di["episode"]["l"]
                 assert bi["episode"]["r"] == pytest.approx(di["episode"]["r"], rel=1e-5)
                 np.testing.assert_allclose(bi["terminal_observation"], di["terminal_observation"], rtol=1e-6)
+
+
+@pytest.mark.parametrize(
+    "action, command, held", [("continuous", np.array([0.25], dtype=np.float32), 0.25), ("discrete", 0, -1.0)]
+)
+def test_state_command_observation_ends_with_the_command_just_held(action, command, held):
+    task, plain = fish_task(action=action, observation="state_command"), fish_task(action=action)
+    observation, _ = task.reset(seed=0)
+    plain.reset(seed=0)
+    assert observation.shape == (5,) and observation[4] == 0.0
+    observation, *_ = task.step(command)
+    assert observation[4] == held  # φc / Φ
+    assert task.observation_space.contains(observation)
+    np.testing.assert_array_equal(observation[:4], plain.step(command)[0])  # the state, as without the command
 
 
 def test_dominant_frequency_of_a_known_signal():

@@ -53,7 +53,8 @@ class SwimSpeed(gym.Env):
     """Observation [x, x', α, α'], action giving φc ∈ [−Φ, Φ], reward the speed over the last second.
 
     With `action="continuous"` the action is a ∈ [−1, 1] and φc = a Φ; with `action="discrete"` it is one of
-    three choices, φc ∈ {−Φ, 0, Φ} (seed 001, Fig. 11).
+    three choices, φc ∈ {−Φ, 0, Φ} (seed 001, Fig. 11). `observation="state_command"` adds the command held
+    over the last step, φc / Φ (0 at an episode's start), as the paper's robot observed φc beside its markers.
     """
 
     metadata = {"render_modes": []}
@@ -69,12 +70,13 @@ class SwimSpeed(gym.Env):
         reward_window_s: Positive = 1.0,
         record_interval_s: Positive = 0.1,
         action: Literal["continuous", "discrete"] = "continuous",
-        observation: Literal["state", "pixels"] = "state",
+        observation: Literal["state", "state_command", "pixels"] = "state",
         pixels: Annotated[int, Field(ge=16, le=512)] = 84,
     ) -> None:
         self.robot = robot
         self.discrete = action == "discrete"
         self.drawing = FishDrawing(pixels, pixels) if observation == "pixels" else None
+        self.observes_command = observation == "state_command"
         self.amplitude_rad = math.radians(amplitude_deg)
         self.control_dt_s = control_dt_s
         self.nstep = substeps(control_dt_s, robot.timestep_s)
@@ -91,9 +93,10 @@ class SwimSpeed(gym.Env):
         else:
             # bounds the state cannot leave without diverging: x, x' within the speed bound, α within ±π
             speed = robot.speed_bound_m_s
-            high = np.array([speed * episode_s, speed, np.pi, 1e3], dtype=np.float32)
+            high = np.array([speed * episode_s, speed, np.pi, 1e3] + [1.0] * self.observes_command, dtype=np.float32)
             self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
         self._reward = SpeedOverWindow(self.reward_window_steps, control_dt_s)
+        self._command = 0.0  # φc / Φ held over the last step
 
     @classmethod
     def check_config(cls, task: dict[str, Any], robot: dict[str, Any]) -> None:
@@ -122,6 +125,7 @@ class SwimSpeed(gym.Env):
         super().reset(seed=seed)
         self.robot.reset(self.np_random)
         self._reward.reset()
+        self._command = 0.0
         return self._observation(), {}
 
     def normalized_command(self, action) -> float:
@@ -132,7 +136,8 @@ class SwimSpeed(gym.Env):
 
     def step(self, action):
         """Hold the action's command for one control step; reward is the mean speed over the last reward window."""
-        command = self.normalized_command(action) * self.amplitude_rad
+        self._command = self.normalized_command(action)
+        command = self._command * self.amplitude_rad
         self.robot.step(command, self.nstep)
         reward = float(self._reward.reward(self.robot.position()))
         truncated = self._reward.count >= self.episode_steps
@@ -142,7 +147,8 @@ class SwimSpeed(gym.Env):
         r = self.robot
         if self.drawing is not None:
             return self.drawing.draw(r.position(), r.fin_angle())
-        return np.array((r.position(), r.forward_speed(), r.fin_angle(), r.fin_rate()), dtype=np.float32)
+        state = (r.position(), r.forward_speed(), r.fin_angle(), r.fin_rate())
+        return np.array(state + (self._command,) * self.observes_command, dtype=np.float32)
 
     def evaluate_open_loop(self, normalized_commands: np.ndarray) -> tuple[dict[str, float], dict[str, np.ndarray]]:
         """Run one episode under a fixed command sequence in [−1, 1]: metrics and a decimated time series."""
@@ -258,6 +264,7 @@ class SwimSpeedVector(VectorEnv):
     def _reset_state(self) -> None:
         self._fish = BatchIntegrator(self.task.robot.coefficients, self.num_envs)
         self._reward = SpeedOverWindow(self.task.reward_window_steps, self.task.control_dt_s, self.num_envs)
+        self._commands = np.zeros(self.num_envs)  # φc / Φ held over the last step
         self._ended = False
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -277,6 +284,7 @@ class SwimSpeedVector(VectorEnv):
             commands = DISCRETE_COMMANDS[np.asarray(actions, dtype=int).reshape(self.num_envs)]
         else:
             commands = np.clip(np.asarray(actions, dtype=float).reshape(self.num_envs), -1.0, 1.0)
+        self._commands = commands
         commands = np.clip(commands * task.amplitude_rad, -self._limit, self._limit)
         with np.errstate(over="ignore", invalid="ignore"):
             for _ in range(task.nstep):
@@ -294,7 +302,8 @@ class SwimSpeedVector(VectorEnv):
         drawing = self.task.drawing
         if drawing is not None:
             return np.stack([drawing.draw(x, a) for x, a in zip(fish.position, fish.fin, strict=True)])
-        return np.stack([fish.position, fish.speed, fish.fin, fish.fin_rate], axis=1).astype(np.float32)
+        state = [fish.position, fish.speed, fish.fin, fish.fin_rate] + [self._commands] * self.task.observes_command
+        return np.stack(state, axis=1).astype(np.float32)
 
 
 def make_fish_speed(robot: dict[str, Any] | None = None, **task: Any) -> SwimSpeed:

@@ -7,5 +7,5 @@ transient_s: 20.0  # mean speed is measured after the start-up transient, from h
 reward_window_s: 1.0  # reward = forward speed averaged over this last window (paper: 1 s)
 record_interval_s: 0.1  # sampling interval of the time series written to metrics.csv
 action: continuous  # continuous: a ∈ [−1, 1], φc = a Φ; discrete: φc ∈ {−Φ, 0, Φ} (paper, Fig. 11)
-observation: state  # state: [x, x', α, α']; pixels: the simulator's top view drawn at pixels × pixels (Fig. 4)
+observation: state  # state: [x, x', α, α']; state_command: and the last φc/Φ (the robot observed φc); pixels: the simulator's top view drawn at pixels × pixels (Fig. 4)
 pixels: 84  # side of the pixel observation (paper: 84 × 84)

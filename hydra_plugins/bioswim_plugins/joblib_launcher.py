@@ -17,12 +17,11 @@ from typing import Any
 
 from hydra.core.singleton import Singleton
 from hydra.core.utils import JobReturn, setup_globals
-from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig
 
 from bioswim.compose import JobComposer
-from hydra_plugins.bioswim_plugins.launcher import LocalLauncher, Progress, chunks_of
+from hydra_plugins.bioswim_plugins.launcher import ContextLauncher, LocalLauncher, Progress, chunks_of
 
 
 def run_chunk_in_worker(
@@ -51,7 +50,7 @@ def run_chunk_in_worker(
 _WORKER: tuple[str, LocalLauncher, JobComposer] | None = None  # in a worker: (launch id, runner, composer)
 
 
-class JoblibLauncher(Launcher):
+class JoblibLauncher(ContextLauncher):
     """The jobs in chunks on joblib's worker processes; their results in launch order."""
 
     def __init__(
@@ -63,13 +62,6 @@ class JoblibLauncher(Launcher):
         self.chunks_per_worker = max(1, int(chunks_per_worker))
         self.verbose = verbose
         self.progress_every_s = progress_every_s
-        self.config: DictConfig | None = None
-        self.hydra_context: HydraContext | None = None
-        self.task_function: TaskFunction | None = None
-
-    def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
-        """Keep what the launch needs."""
-        self.config, self.hydra_context, self.task_function = config, hydra_context, task_function
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
         """Run every job on the workers, printing a progress line every few seconds."""

@@ -29,19 +29,24 @@ from omegaconf import DictConfig, OmegaConf, open_dict, read_write
 from bioswim.compose import JobComposer
 
 
-class LocalLauncher(Launcher):
+class ContextLauncher(Launcher):
+    """A Hydra launcher that keeps what `setup` gives it: the sweep's config, Hydra's context, the task function."""
+
+    config: DictConfig | None = None
+    hydra_context: HydraContext | None = None
+    task_function: TaskFunction | None = None
+
+    def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
+        """Keep what the launch needs."""
+        self.config, self.hydra_context, self.task_function = config, hydra_context, task_function
+
+
+class LocalLauncher(ContextLauncher):
     """Sequential in-process launcher; Hydra composes once per set of config-group choices."""
 
     def __init__(self, progress_every_s: float = 2.0, n_jobs: int = 1) -> None:
         self.progress_every_s = progress_every_s
         self.n_jobs = max(1, int(n_jobs))
-        self.config: DictConfig | None = None
-        self.hydra_context: HydraContext | None = None
-        self.task_function: TaskFunction | None = None
-
-    def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
-        """Keep what the launch needs."""
-        self.config, self.hydra_context, self.task_function = config, hydra_context, task_function
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
         """Run every job in turn; print a progress line every few seconds."""

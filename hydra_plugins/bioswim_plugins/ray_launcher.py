@@ -18,11 +18,10 @@ from typing import Any
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.singleton import Singleton
 from hydra.core.utils import JobReturn, run_job, setup_globals
-from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from hydra_plugins.bioswim_plugins.launcher import Progress
+from hydra_plugins.bioswim_plugins.launcher import ContextLauncher, Progress
 
 
 def run_one_job(
@@ -47,7 +46,7 @@ def run_one_job(
     )
 
 
-class RayLauncher(Launcher):
+class RayLauncher(ContextLauncher):
     """One Ray task per job; joins the cluster at `address`, or starts a local one when it is null."""
 
     def __init__(
@@ -61,13 +60,6 @@ class RayLauncher(Launcher):
         self.init = _plain(init)
         self.remote = _plain(remote)
         self.progress_every_s = progress_every_s
-        self.config: DictConfig | None = None
-        self.hydra_context: HydraContext | None = None
-        self.task_function: TaskFunction | None = None
-
-    def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
-        """Keep what the launch needs."""
-        self.config, self.hydra_context, self.task_function = config, hydra_context, task_function
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
         """Submit every job, wait for all of them, return their results in launch order."""

@@ -49,6 +49,8 @@ class SB3Learner:
         self.eval_every_steps = eval_every_steps
         self.n_envs = n_envs
         self.hyperparameters = dict(hyperparameters or {})
+        if isinstance(self.hyperparameters.get("train_freq"), list):  # YAML's [1, episode]: SB3 wants a tuple
+            self.hyperparameters["train_freq"] = tuple(self.hyperparameters["train_freq"])
         self.policy_kwargs = dict(policy_kwargs or {})
         self.torch_threads = torch_threads
         self.progress_bar = progress_bar

@@ -112,6 +112,14 @@ def test_ppo_learns_to_swim_faster_than_a_random_policy_and_reloads(tmp_path):
     assert any((tmp_path / "tensorboard").rglob("events.out.tfevents.*"))
 
 
+def test_train_freq_from_yaml_counts_episodes():
+    from stable_baselines3.common.type_aliases import TrainFrequencyUnit
+
+    learner = SB3Learner("stable_baselines3.SAC", hyperparameters={"train_freq": [1, "episode"], "gradient_steps": 4})
+    model = learner.build(fish_task(), seed=0)
+    assert model.train_freq.frequency == 1 and model.train_freq.unit == TrainFrequencyUnit.EPISODE
+
+
 def test_unknown_hyperparameter_is_rejected():
     from bioswim.errors import ConfigError
 

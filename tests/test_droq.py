@@ -16,9 +16,9 @@ def fish_task(**kwargs) -> SwimSpeed:
     return SwimSpeed(FishODE(), **{"amplitude_deg": 30.0, "episode_s": 8.0, "transient_s": 4.0, **kwargs})
 
 
-def droq(**kwargs) -> DroQ:
+def droq(env=None, **kwargs) -> DroQ:
     policy_kwargs = {"dropout_rate": 0.05, "net_arch": [32, 32]}
-    return DroQ("MlpPolicy", fish_task(), seed=0, device="cpu", policy_kwargs=policy_kwargs, **kwargs)
+    return DroQ("MlpPolicy", env or fish_task(), seed=0, device="cpu", policy_kwargs=policy_kwargs, **kwargs)
 
 
 def batch(model: DroQ, n: int = 64) -> tuple[torch.Tensor, torch.Tensor]:
@@ -66,6 +66,15 @@ def test_save_and_load_keep_the_critic_and_the_actions(tmp_path):
         obs[1] = value
         expected = model.predict(obs, deterministic=True)[0]
         np.testing.assert_array_equal(expected, loaded.predict(obs, deterministic=True)[0])
+
+
+def test_episode_training_keeps_the_update_to_data_ratio():
+    model = droq(
+        train_freq=(1, "episode"), gradient_steps=-1, updates_per_env_step=3, learning_starts=0, batch_size=8,
+        use_sde=True, env=fish_task(episode_s=0.4, transient_s=0.2),
+    )  # fmt: skip
+    model.learn(total_timesteps=40)  # two episodes of 20 steps, an update after each
+    assert model._n_updates == 3 * 40
 
 
 @pytest.mark.slow  # about 3 minutes: DroQ makes 20 updates per env step

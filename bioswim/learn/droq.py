@@ -70,6 +70,20 @@ class DroQPolicy(SACPolicy):
 
 
 class DroQ(SAC):
-    """SAC with DroQ's critics. Use it with a high update-to-data ratio: `train_freq=1, gradient_steps=20`."""
+    """SAC with DroQ's critics. Use it with a high update-to-data ratio: `train_freq=1, gradient_steps=20`.
+
+    Or collect whole episodes and update after each, keeping the ratio: `train_freq=(1, "episode"),
+    gradient_steps=-1, updates_per_env_step=20` (with `use_sde=True`, one exploration draw per episode).
+    """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": DroQPolicy}
+
+    def __init__(self, *args: Any, updates_per_env_step: int = 1, **kwargs: Any) -> None:
+        self.updates_per_env_step = updates_per_env_step
+        super().__init__(*args, **kwargs)
+
+    def train(self, gradient_steps: int, batch_size: int = 64) -> None:
+        """SAC's updates; with `gradient_steps=-1` (one per env step collected), `updates_per_env_step` per step."""
+        if self.gradient_steps < 0:
+            gradient_steps *= self.updates_per_env_step
+        super().train(gradient_steps, batch_size)

@@ -67,7 +67,7 @@ class SB3Learner:
         algorithm = import_target(algo["algorithm"])
         if not (inspect.isclass(algorithm) and hasattr(algorithm, "learn")):
             raise ConfigError(f"algo.algorithm={algo['algorithm']!r}: not an SB3-style algorithm class")
-        allowed = set(inspect.signature(algorithm).parameters) - SET_BY_BIOSWIM
+        allowed = constructor_parameters(algorithm) - SET_BY_BIOSWIM
         for name in algo["hyperparameters"] or {}:
             if name not in allowed:
                 raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(sorted(allowed))}")
@@ -184,6 +184,19 @@ class SB3Learner:
             return policy_of(*loaded)
 
         return make_policy
+
+
+def constructor_parameters(cls: type) -> set[str]:
+    """The keyword arguments a class takes, through the `**kwargs` its subclasses pass on to their bases."""
+    names: set[str] = set()
+    for klass in cls.__mro__:
+        if "__init__" not in vars(klass):
+            continue
+        parameters = inspect.signature(klass.__init__).parameters.values()
+        names |= {p.name for p in parameters if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)} - {"self"}
+        if not any(p.kind == p.VAR_KEYWORD for p in parameters):
+            break
+    return names
 
 
 def as_columns(columns: dict[str, list[float]]) -> dict[str, np.ndarray]:

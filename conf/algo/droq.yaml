@@ -1,9 +1,12 @@
 # DroQ (seed 001, Fig. 10): SAC whose critics have dropout and layer norm, 20 critic updates per env step.
-# 4.2 env steps/s measured on this CPU (shared): 3,500 steps take about 14–26 minutes.
+# 2.5–4.2 env steps/s measured on this CPU (the other core busy): 3,500 steps take about 14–26 minutes.
+# Exploring once per episode instead of every step (the servo filters per-step noise out):
+#   algo.hyperparameters.use_sde=true 'algo.hyperparameters.train_freq=[1,episode]'
+#   algo.hyperparameters.gradient_steps=-1   (updates_per_env_step keeps 20 updates per env step)
 _target_: bioswim.learn.sb3_learner.SB3Learner
 algorithm: bioswim.learn.droq.DroQ  # SAC with DroQ's critics (bioswim/learn/droq.py), in SB3's style
 policy: MlpPolicy  # DroQPolicy
-total_steps: 3500  # env-step budget; SAC at UTD 20 reaches 0.9–0.95 of the best square wave in 3,000–3,500
+total_steps: 3500  # env-step budget (REFERENCE.md: SAC at UTD 20 reached 0.9–0.95 of the best square wave by 3,500)
 eval_every_steps: 500  # evaluate the deterministic policy every this many env steps
 n_envs: 1  # one env: every env step is followed by gradient_steps updates
 torch_threads: 1  # torch CPU threads of this run
@@ -27,4 +30,5 @@ hyperparameters:  # passed to SB3's SAC as they are
   gamma: 0.99  # discount factor
   train_freq: 1  # update after every env step
   gradient_steps: 20  # updates per env step: the update-to-data ratio (paper: 20)
+  updates_per_env_step: 20  # the same ratio with gradient_steps -1 and train_freq counting episodes
   ent_coef: auto  # entropy coefficient, tuned to the target entropy

@@ -5,9 +5,9 @@ keeps one full config per set of config-group choices, updates its hydra node in
 hands the task function its own copy of the job's config (the part without the hydra node).
 
 With `n_jobs` > 1 the jobs go, in chunks, to that many worker processes forked from this one (each with the
-loaded configs and its own composer), so a job costs milliseconds there too, unlike joblib's, which composes
-each job afresh. A worker killed mid-way ends the sweep with an error; the records it had finished stay, and a
-rerun resumes.
+loaded configs and its own composer), so a job costs milliseconds there too and the workers start at once
+(`hydra/launcher=joblib` starts fresh ones, which import bioswim first). A worker killed mid-way ends the sweep
+with an error; the records it had finished stay, and a rerun resumes.
 """
 
 from __future__ import annotations

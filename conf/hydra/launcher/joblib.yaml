@@ -4,7 +4,7 @@
 # sequential runs; a killed worker loses nothing that had finished, and a rerun resumes.
 _target_: hydra_plugins.bioswim_plugins.joblib_launcher.JoblibLauncher  # the launcher class
 n_jobs: -1  # worker processes; -1: one per CPU core
-backend: loky  # joblib backend: loky (clean worker processes, a dead worker is noticed) or multiprocessing
+backend: loky  # loky: clean worker processes, a killed one is noticed; multiprocessing: forked, hangs if one is killed
 chunks_per_worker: 4  # the jobs are cut into n_jobs × this many chunks: fewer trips, still balanced
 verbose: 0  # joblib's own progress messages when > 0
 progress_every_s: 2.0  # seconds between bioswim's progress lines on stderr; 0 silences them

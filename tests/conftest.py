@@ -3,3 +3,18 @@
 import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+import pytest
+from hydra import initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+
+
+@pytest.fixture
+def hydra_conf():
+    """Hydra initialized on bioswim's conf folder for the test (for `compose`); yields Hydra's config loader."""
+    from bioswim.config import CONF_DIR
+
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        yield GlobalHydra.instance().config_loader()
+    GlobalHydra.instance().clear()

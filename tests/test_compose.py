@@ -1,12 +1,10 @@
 """bioswim's fast per-job composition gives what Hydra's full composition gives."""
 
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
+from hydra import compose
 from omegaconf import OmegaConf
 
 from bioswim.compose import JobComposer
-from bioswim.config import CONF_DIR
 
 JOBS = [
     ["study=fish_speed", "algo.frequency_hz=2.5", "seed=3"],
@@ -17,19 +15,11 @@ JOBS = [
 NAMING = ["hydra.job.config.override_dirname.exclude_keys=[study,profile,robot]"]
 
 
-@pytest.fixture
-def hydra_context():
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        yield GlobalHydra.instance().config_loader()
-    GlobalHydra.instance().clear()
-
-
 @pytest.mark.parametrize("job", JOBS)
-def test_job_config_equals_hydra_composition(hydra_context, job):
+def test_job_config_equals_hydra_composition(hydra_conf, job):
     composer = JobComposer(
         compose_groups=lambda groups: compose("config", overrides=NAMING + groups, return_hydra_config=True),
-        group_exists=hydra_context.repository.group_exists,
+        group_exists=hydra_conf.repository.group_exists,
     )
     expected = compose("config", overrides=NAMING + job, return_hydra_config=True)
     fast = composer.compose(job)
@@ -40,22 +30,22 @@ def test_job_config_equals_hydra_composition(hydra_context, job):
     assert node.job.num == 7
 
 
-def test_composition_is_cached_per_set_of_group_choices(hydra_context):
+def test_composition_is_cached_per_set_of_group_choices(hydra_conf):
     calls = []
 
     def counting(groups):
         calls.append(tuple(groups))
         return compose("config", overrides=groups)
 
-    composer = JobComposer(counting, hydra_context.repository.group_exists)
+    composer = JobComposer(counting, hydra_conf.repository.group_exists)
     for frequency in (0.5, 1.0, 2.0):
         composer.compose(["robot=fish_ode", f"algo.frequency_hz={frequency}"])
     composer.compose(["algo.frequency_hz=3"])
     assert calls == [("robot=fish_ode",), ()]
 
 
-def test_jobs_do_not_share_their_configs(hydra_context):
-    composer = JobComposer(lambda g: compose("config", overrides=g), hydra_context.repository.group_exists)
+def test_jobs_do_not_share_their_configs(hydra_conf):
+    composer = JobComposer(lambda g: compose("config", overrides=g), hydra_conf.repository.group_exists)
     first = composer.compose(["algo.frequency_hz=0.5"])
     second = composer.compose(["algo.frequency_hz=4.0"])
     assert (first.algo.frequency_hz, second.algo.frequency_hz) == (0.5, 4.0)

@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 import torch
 from gymnasium import spaces
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
+from hydra import compose
 from hydra.utils import instantiate
 from omegaconf import OmegaConf
 from stable_baselines3.common.callbacks import BaseCallback
@@ -14,7 +13,7 @@ from stable_baselines3.dqn.policies import QNetwork
 from torch import nn
 
 import bioswim  # noqa: F401
-from bioswim.config import CONF_DIR, validate_run_config
+from bioswim.config import validate_run_config
 from bioswim.learn import d3qn as d3qn_module
 from bioswim.learn.d3qn import (
     D3QN,
@@ -244,15 +243,7 @@ def test_d3qn_learns_the_bandit_better_than_a_random_policy():
     assert greedy_return(model) > random_return + 4.0
 
 
-@pytest.fixture
-def hydra_context():
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        yield
-    GlobalHydra.instance().clear()
-
-
-def test_the_algo_config_validates_and_its_switches_reach_the_model(hydra_context):
+def test_the_algo_config_validates_and_its_switches_reach_the_model(hydra_conf):
     base = ["algo=d3qn", "task=swim_speed_discrete", "profile=smoke"]
     cfg = compose("config", overrides=base)
     validate_run_config(cfg)  # SB3Learner.check_config: every hyperparameter is one of D3QN's arguments

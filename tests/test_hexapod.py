@@ -7,12 +7,11 @@ import time
 import mujoco
 import numpy as np
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
+from hydra import compose
 from hydra.utils import instantiate
 from omegaconf import OmegaConf
 
-from bioswim.config import CONF_DIR, validate_component
+from bioswim.config import validate_component
 from bioswim.robots.hexapod import JOINTS, Hexapod
 
 TERRAINS = (0.0, 0.5, 1.0, 1.5)  # roughness in units of H: flat, 0.5H, 1H, 1.5H rugged
@@ -170,14 +169,6 @@ def test_step_rate_against_raw_mj_step(robot):
         print(
             f"\n{roughness_h}H: raw mj_step {raw_steps:,.0f}/s, robot.step(nstep=4) {env:,.0f}/s = {ratio:.2f} of raw"
         )
-
-
-@pytest.fixture
-def hydra_conf():
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        yield
-    GlobalHydra.instance().clear()
 
 
 def test_terrain_configs_compose(hydra_conf):

@@ -5,12 +5,11 @@ import math
 import mujoco
 import numpy as np
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
+from hydra import compose
 from hydra.utils import instantiate
 from omegaconf import OmegaConf
 
-from bioswim.config import CONF_DIR, validate_component
+from bioswim.config import validate_component
 from bioswim.errors import ConfigError
 from bioswim.robots.ubot import UBot, equivalent_box
 
@@ -282,14 +281,6 @@ def test_reset_returns_to_rest():
 
 
 # --- the configs ---------------------------------------------------------------------------------------------
-
-
-@pytest.fixture
-def hydra_conf():
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        yield
-    GlobalHydra.instance().clear()
 
 
 def test_configs_compose_and_differ_only_in_the_tail(hydra_conf):

@@ -1,4 +1,7 @@
-"""Test session set-up: MuJoCo renders headless (EGL) even when a test module imports mujoco before bioswim."""
+"""Test session set-up: headless MuJoCo (EGL), and the `hydra_conf` fixture for tests that compose configs.
+
+MUJOCO_GL is set here so that it holds even when a test module imports mujoco before bioswim.
+"""
 
 import os
 

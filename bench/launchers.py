@@ -27,11 +27,17 @@ def wall(*args: str) -> float:
 
 
 def launch_time(folder: Path, *overrides: str) -> float:
-    """Seconds of the sweep's launch alone (planned and validated before), in this process."""
+    """Seconds of the sweep's launch alone, in this process, planned and validated before as `bioswim run` does.
+
+    As there, joblib's workers start while the jobs are validated.
+    """
     from bioswim.cli import launch_hydra
     from bioswim.plan import plan_sweep
+    from hydra_plugins.bioswim_plugins.joblib_launcher import workers_started
 
-    plan = plan_sweep(["study=fish_speed", *overrides, f"hydra.sweep.dir={folder}"], [])
+    plan = plan_sweep(["study=fish_speed", *overrides, f"hydra.sweep.dir={folder}"], [], validate=False)
+    with workers_started(plan.hydra_overrides):
+        plan.validate([])
     plan.write(["bench"])
     start = time.perf_counter()
     launch_hydra(plan.hydra_argv(), [])

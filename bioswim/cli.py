@@ -95,9 +95,12 @@ def run_study(overrides: list[str], config_dirs: list[Path], command: list[str])
     from bioswim.provenance import PROVENANCE, now, provenance
     from bioswim.records import write_atomic
     from bioswim.study import aggregate
+    from hydra_plugins.bioswim_plugins.joblib_launcher import workers_started
 
     config_dirs = config_dirs + searchpath_dirs(overrides)
-    plan = plan_sweep(overrides, config_dirs)
+    plan = plan_sweep(overrides, config_dirs, validate=False)
+    with workers_started(plan.hydra_overrides):  # the joblib launcher's workers start while the parent validates
+        plan.validate(config_dirs)
     with study_lock(plan.sweep_dir):
         plan.write(command)
         started = now()

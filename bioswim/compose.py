@@ -36,7 +36,7 @@ class JobComposer:
 
     def __init__(self, compose_groups: Callable[[list[str]], DictConfig], group_exists: Callable[[str], bool]) -> None:
         self._compose_groups = compose_groups
-        self._group_exists = group_exists
+        self._group_exists = functools.cache(group_exists)  # cached: each call searches the config path
         self._full: dict[tuple[str, ...], DictConfig] = {}
         self._task: dict[tuple[str, ...], DictConfig] = {}
 

@@ -2,7 +2,8 @@
 
 Each component config (robot, task, algo) names its class with `_target_`; the class's keyword signature,
 with pydantic `Field` constraints in its annotations, is the schema: one source of truth for names, types,
-ranges and defaults. Hydra's `instantiate` builds the object from the same node.
+ranges and defaults. `build_component` then calls the class with the validated values, as Hydra's
+`instantiate(..., _convert_="all")` would, without the config merges that cost it about 10 ms a run.
 """
 
 from __future__ import annotations
@@ -73,11 +74,22 @@ def validate_component(section: str, node: Any) -> dict[str, Any]:
     except ValidationError as exc:
         raise ConfigError(describe_validation_error(section, target, exc)) from None
     # a component given as a value (the beaver task's gait) is validated against its own class, then built
-    # by instantiate together with the component that takes it
+    # by build_component before the component that takes it
     values = model.model_dump()
     for key, child in nested.items():
         values[key] = {"_target_": child["_target_"], **validate_component(f"{section}.{key}", child)}
     return values
+
+
+def build_component(target: str, params: dict[str, Any], **injected: Any) -> Any:
+    """The object of a validated component: nested components built first, then its class called."""
+    kwargs = {
+        key: build_component(value["_target_"], {k: v for k, v in value.items() if k != "_target_"})
+        if isinstance(value, dict) and "_target_" in value
+        else value
+        for key, value in params.items()
+    }
+    return import_target(target)(**kwargs, **injected)
 
 
 def describe_validation_error(section: str, target: str, exc: ValidationError) -> str:

@@ -37,10 +37,15 @@ class SweepPlan:
     hydra_overrides: list[str]  # hydra.* overrides
     swept_keys: list[str] = field(default_factory=list)  # the keys that name the runs, in the study's order
     run_names: list[str] = field(default_factory=list)  # runs/<name> of every job, in launch order
+    jobs: list[list[str]] = field(default_factory=list)  # every job's overrides, in launch order
 
     def hydra_argv(self) -> list[str]:
         """The command line to hand to Hydra (multirun)."""
         return ["--multirun", *self.overrides, *self.hydra_overrides]
+
+    def validate(self, config_dirs: list[Path]) -> None:
+        """Compose and validate every job's config; the first problem is a ConfigError naming its key."""
+        validate_jobs(self.jobs, self.hydra_overrides, config_dirs)
 
     def write(self, command: list[str]) -> None:
         """Record the plan in the study folder: the study file as run, the command and the runs expected."""
@@ -71,8 +76,11 @@ def parse_overrides(args: list[str]) -> list[Override]:
     return parsed
 
 
-def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
-    """The sweep that `bioswim run` will launch: study selections, fixed overrides, sweep, then the user's."""
+def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) -> SweepPlan:
+    """The sweep that `bioswim run` will launch: study selections, fixed overrides, sweep, then the user's.
+
+    Every job is validated unless `validate` is False (then `plan.validate` must run before the launch).
+    """
     user = parse_overrides(args)
     by_key = {o.key_or_group: o for o in user}
     if "study" not in by_key:
@@ -123,11 +131,12 @@ def plan_sweep(args: list[str], config_dirs: list[Path]) -> SweepPlan:
     )
     plan = SweepPlan(study, study_file, profile, sweep_dir, overrides, list(hydra_lines.values()))
     plan.swept_keys = [o.key_or_group for o in parsed if o.key_or_group in swept]
-    jobs = BasicSweeper.split_arguments(parsed, None)[0]
+    plan.jobs = BasicSweeper.split_arguments(parsed, None)[0]
     plan.run_names = [
-        get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in jobs
+        get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in plan.jobs
     ]
-    validate_jobs(jobs, plan.hydra_overrides, config_dirs)
+    if validate:
+        plan.validate(config_dirs)
     return plan
 
 

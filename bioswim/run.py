@@ -20,10 +20,9 @@ from typing import Any
 
 import numpy as np
 from hydra.core.hydra_config import HydraConfig
-from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
-from bioswim.config import import_target, validate_run_config
+from bioswim.config import build_component, import_target, validate_run_config
 from bioswim.records import (
     COMMAND,
     CONFIG,
@@ -117,11 +116,11 @@ def execute_run(cfg: DictConfig) -> str:
 
 
 def build_components(cfg: DictConfig) -> tuple[Any, Any, Any]:
-    """Validate the config and build robot, task and algo with `instantiate`, from the validated values."""
+    """Validate the config and build robot, task and algo from their `_target_` and validated values."""
     params = validate_run_config(cfg)  # so that types are the schema's (and containers plain lists and dicts)
-    robot = instantiate(cfg.robot, **params["robot"], _convert_="all")
-    task = instantiate(cfg.task, robot=robot, **params["task"], _convert_="all")
-    algo = instantiate(cfg.algo, **params["algo"], _convert_="all")
+    robot = build_component(cfg.robot._target_, params["robot"])
+    task = build_component(cfg.task._target_, params["task"], robot=robot)
+    algo = build_component(cfg.algo._target_, params["algo"])
     return robot, task, algo
 
 

@@ -19,6 +19,7 @@ from bioswim.config import (
     CONF_DIR,
     INJECTED,
     allowed_keys,
+    build_component,
     import_target,
     schema_of,
     validate_component,
@@ -413,3 +414,14 @@ def test_sweep_values_reach_hydra_unchanged(values: list[Any]) -> None:
     jobs = BasicSweeper.split_arguments(_PARSER.parse_overrides([line]), None)[0]
     parsed = [_PARSER.parse_overrides(job)[0].value() for job in jobs]
     assert same_values(parsed, values), (line, parsed)
+
+
+def test_build_component_builds_a_nested_component_first_and_injects_the_rest(hydra_conf) -> None:
+    from hydra import compose
+
+    params = validate_run_config(compose("config", overrides=["robot=beaver", "task=pitch_hold_sync", "algo=d3qn"]))
+    assert params["task"]["gait"]["_target_"] == "bioswim.control.paddling.PaddlingGait"
+    robot = build_component("bioswim.robots.beaver.Beaver", params["robot"])
+    task = build_component("bioswim.tasks.pitch_hold.PitchHold", params["task"], robot=robot)
+    assert type(task.gait).__name__ == "PaddlingGait" and task.gait.gait == params["task"]["gait"]["gait"]
+    assert task.robot is robot

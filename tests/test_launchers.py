@@ -1,12 +1,15 @@
 """A study gives the same summary.csv whichever launcher ran it: joblib, submitit (Slurm's path), Ray."""
 
+import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 
 from bioswim.cli import main
+from hydra_plugins.bioswim_plugins.joblib_launcher import chosen_settings, workers_started
 
 # fish_speed at smoke scale, cut to 4 runs (2 frequencies × 2 waveforms)
 SWEEP = ["study=fish_speed", "profile=smoke", "algo.frequency_hz=0.4,1.4", "algo.waveform=square,sine"]
@@ -30,6 +33,30 @@ def test_submitit_local_executor_gives_the_sequential_summary(sequential, tmp_pa
     assert main(["run", *SWEEP, "hydra/launcher=submitit_local", f"hydra.sweep.dir={tmp_path}"]) == 0
     assert (tmp_path / "summary.csv").read_bytes() == sequential
     assert len(list((tmp_path / ".submitit").glob("*/*_result.pkl"))) == 4  # each run went through submitit
+
+
+def pid_after_a_while() -> int:
+    """This process's id, after a pause (so that a pool's tasks spread over its workers)."""
+    time.sleep(0.05)
+    return os.getpid()
+
+
+def test_joblib_workers_started_during_validation_are_the_launchs():
+    from joblib import Parallel, delayed
+
+    with workers_started(["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]) as started:
+        pass
+    assert len(started) >= 1 and os.getpid() not in started
+    later = set(Parallel(n_jobs=2, backend="loky")(delayed(pid_after_a_while)() for _ in range(8)))
+    assert later & started  # the launch's Parallel reuses the running workers instead of starting new ones
+
+
+def test_only_the_joblib_launcher_starts_workers_early():
+    assert chosen_settings(["hydra.sweep.dir=x"]) is None
+    assert chosen_settings(["hydra/launcher=joblib", "hydra.launcher.n_jobs=3"]).n_jobs == 3
+    with workers_started(["hydra/launcher=submitit_local"]) as started:
+        pass
+    assert started == set()
 
 
 class Submitted(Exception):

@@ -6,21 +6,28 @@ worker, and each worker runs its chunk through bioswim's composer, which compose
 choices. loky starts clean worker processes and notices one that dies: a worker killed mid-way ends the sweep
 with an error, the records already finished stay, and a rerun resumes. Each worker uses one torch thread unless
 the algo asks for more (`algo.torch_threads`), and joblib caps the BLAS threads of each at cores / n_jobs.
+`bioswim run` starts the workers (`workers_started`) while it validates the sweep, so their start-up (a
+process and bioswim's imports each, about half a second) overlaps work the parent does anyway; the launch
+then finds them running (joblib reuses loky's executor).
 """
 
 from __future__ import annotations
 
+import contextlib
+import os
+import threading
 import uuid
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
 from hydra.core.singleton import Singleton
 from hydra.core.utils import JobReturn, setup_globals
 from hydra.types import HydraContext, TaskFunction
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
-from bioswim.compose import JobComposer
+from bioswim.compose import JobComposer, parse_all
+from bioswim.config import CONF_DIR
 from hydra_plugins.bioswim_plugins.launcher import ContextLauncher, LocalLauncher, Progress, chunks_of
 
 
@@ -48,6 +55,51 @@ def run_chunk_in_worker(
 
 
 _WORKER: tuple[str, LocalLauncher, JobComposer] | None = None  # in a worker: (launch id, runner, composer)
+
+
+def warm_up() -> int:
+    """In a joblib worker: import what every run needs; the worker's process id."""
+    import bioswim.run  # noqa: F401  (the task function, and with it hydra, omegaconf, numpy)
+
+    return os.getpid()
+
+
+def chosen_settings(hydra_overrides: Sequence[str]) -> DictConfig | None:
+    """The joblib launcher's settings when these hydra overrides choose it (`hydra/launcher=joblib`), else None."""
+    parsed = parse_all(hydra_overrides)
+    if not any(o.key_or_group == "hydra/launcher" and o.value() == "joblib" for o in parsed):
+        return None
+    settings = OmegaConf.load(CONF_DIR / "hydra" / "launcher" / "joblib.yaml")
+    for override in parsed:
+        if override.key_or_group.startswith("hydra.launcher."):
+            settings[override.key_or_group.removeprefix("hydra.launcher.")] = override.value()
+    return settings
+
+
+@contextlib.contextmanager
+def workers_started(hydra_overrides: Sequence[str]) -> Iterator[set[int]]:
+    """Start the joblib launcher's loky workers in the background during the block, if the overrides choose it.
+
+    The set given fills with the process ids of the workers started (it stays empty for another launcher).
+    """
+    from joblib import Parallel, delayed, effective_n_jobs
+
+    started: set[int] = set()
+    settings = chosen_settings(hydra_overrides)
+    if settings is None or settings.backend != "loky":
+        yield started
+        return
+    workers = effective_n_jobs(settings.n_jobs)
+
+    def start() -> None:
+        started.update(Parallel(n_jobs=workers, backend="loky")(delayed(warm_up)() for _ in range(workers)))
+
+    thread = threading.Thread(target=start, name="bioswim-joblib-warm-up")
+    thread.start()
+    try:
+        yield started
+    finally:
+        thread.join()
 
 
 class JoblibLauncher(ContextLauncher):

@@ -3,7 +3,8 @@
 Each is a whole `bioswim` process into a fresh folder.
 
 Target: joblib ≥ 1.7× faster than sequential (reached by the launch, not by the whole process: its serial
-start-up, validation and report are about a third of a 6-s sweep); also measured: the local launcher's forked workers (n_jobs=2).
+start-up, validation and report are about a third of a 6-s sweep); also measured: the local launcher's
+forked workers (n_jobs=2).
 Both the whole process (planning, which validates every run, and the report are serial) and the launch alone
 (the runs themselves) are timed.
 (What bioswim adds per run is bench/fish_speed_study.py's figure.)

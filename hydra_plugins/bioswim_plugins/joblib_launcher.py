@@ -92,7 +92,8 @@ def workers_started(hydra_overrides: Sequence[str]) -> Iterator[set[int]]:
     workers = effective_n_jobs(settings.n_jobs)
 
     def start() -> None:
-        started.update(Parallel(n_jobs=workers, backend="loky")(delayed(warm_up)() for _ in range(workers)))
+        with contextlib.suppress(Exception):  # a failed start: the launch starts workers and reports what fails
+            started.update(Parallel(n_jobs=workers, backend="loky")(delayed(warm_up)() for _ in range(workers)))
 
     thread = threading.Thread(target=start, name="bioswim-joblib-warm-up")
     thread.start()

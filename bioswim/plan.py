@@ -13,7 +13,7 @@ from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.override_parser.types import Override
 from hydra.errors import ConfigCompositionException, HydraException, MissingConfigException, OverrideParseException
-from omegaconf import OmegaConf
+from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from bioswim.compose import JobComposer, parse_all, parse_override
@@ -113,12 +113,18 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) 
         if o.is_sweep_override() and not list(o.sweep_string_iterator()):
             raise ConfigError(f"{o.key_or_group}: the sweep has no values; give at least one")
     # Hydra composes a multirun's primary config with the groups' defaults, not the swept entries: a value
-    # for a swept group's key (task.episode_steps with task=a,b) is force-added there (++), as each job has it
+    # for a swept group's key that the default entry lacks (task.episode_steps with task=a,b) is force-added
+    # there (++), as each job has it
     swept_groups = swept & set(COMPONENTS)
     if swept_groups:
+        primary = _primary_config(parsed, list(hydra_lines.values()), config_dirs)
+
+        def lacks(key: str) -> bool:
+            return OmegaConf.select(primary, key, throw_on_resolution_failure=False) is None
+
         overrides = [
             f"++{line}" if o.key_or_group.split(".")[0] in swept_groups and "." in o.key_or_group and not o.package
-            and not line.startswith(("+", "~")) else line
+            and not line.startswith(("+", "~")) and lacks(o.key_or_group) else line
             for o, line in zip(parsed, overrides, strict=True)
         ]  # fmt: skip
         parsed = parse_overrides(overrides)
@@ -180,10 +186,27 @@ def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
     return path
 
 
+def _searchpath(config_dirs: list[Path]) -> list[str]:
+    """The hydra.searchpath override that adds the user's config folders (none when there are none)."""
+    return [f"hydra.searchpath=[{','.join(f'file://{d.resolve()}' for d in config_dirs)}]"] if config_dirs else []
+
+
+def _primary_config(parsed: list[Override], hydra_overrides: list[str], config_dirs: list[Path]) -> DictConfig:
+    """The config Hydra composes before a multirun's jobs: config groups not swept chosen, swept ones at default."""
+    choices = [o.input_line for o in parsed if o.key_or_group in GROUPS and not o.is_sweep_override()]
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            return compose("config", overrides=_searchpath(config_dirs) + hydra_overrides + choices)
+    except MissingConfigException as exc:
+        raise ConfigError(_missing_config_message(exc, config_dirs)) from None
+    finally:
+        GlobalHydra.instance().clear()
+
+
 def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs: list[Path]) -> None:
     """Compose and validate every job's config; the first problem is a ConfigError naming its key."""
-    base = [f"hydra.searchpath=[{','.join(f'file://{d.resolve()}' for d in config_dirs)}]"] if config_dirs else []
-    base += hydra_overrides
+    base = _searchpath(config_dirs) + hydra_overrides
     GlobalHydra.instance().clear()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         loader = GlobalHydra.instance().config_loader()

@@ -1,24 +1,32 @@
 # Seed 001, Fig. 10: DroQ (SAC whose critics have dropout 0.05 and layer norm, 20 critic updates per env
-# step) on the true state, for Φ = 20° and 30°. The paper: it learns quickly to oscillate the fin and swim.
-# Each run compares its best evaluated episode with square waves on the same task.
-# Full profile on this machine (2 cores): about 26 minutes a run measured (3,500 env steps at 4.2 steps/s with
-# the CPU shared; REFERENCE.md says 7 steps/s), 2 amplitudes × 3 seeds ≈ 2.5 hours.
+# step) on the true state, for Φ = 20° and 30°. The paper: it learns quickly to oscillate the fin
+# harmonically and swim. Fig. 10 is one of the paper's robot experiments, so the study runs DroQ in two
+# protocols: the paper's simulator's RL episode (400 steps of 20 ms, [x, x', α, α'] observed: REFERENCE.md's
+# setting for "SAC at UTD 20 reaches 0.9-0.95 by 3,500 steps") and the robot's (128 steps of 50 ms, φc
+# observed too). Each run compares its best evaluated episode with square waves on the same task.
+# Measured (seed 0, 3,500 env steps): simulator protocol 0.04-0.15 of the best square wave's speed at
+# Φ = 20-30° (SB3's own SAC at UTD 20: 0.39 at Φ = 60° by 3,500 steps, still rising); robot protocol 0.83 at
+# Φ = 30°, 1.71 Hz against the best square wave's 1.6 Hz.
+# Full profile on this machine (2 cores): 15-30 minutes a run (3,500 env steps at 2-4 steps/s, depending
+# on what shares the CPU), 2 protocols × 2 amplitudes × 3 seeds = 12 runs ≈ 3-5 hours with two at a time.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 10
 description: DroQ (UTD 20, dropout critics) reaches the best square wave's speed for Φ = 20° and 30°
 robot: fish_ode
-task: swim_speed
+task: swim_speed_simulator_rl
 algo: droq
 overrides:
-  task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
-  task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half
+  robot.timestep_s: 0.01  # divides both protocols' control steps (the servo and fin are exact for a held command)
 sweep:
   algo: [droq]
+  task: [swim_speed_simulator_rl, swim_speed_robot_rl]
   task.amplitude_deg: [20, 30]
+columns:
+  task: protocol
 seeds: [0, 1, 2]
 profiles:
   smoke:
-    description: 300 env steps at 2 updates per step, one seed, one amplitude, a coarse reference
+    description: 300 env steps at 2 updates per step, one seed, one amplitude, both protocols, a coarse reference
     seeds: [0]
     sweep:
       task.amplitude_deg: [30]
@@ -29,26 +37,36 @@ profiles:
       algo.hyperparameters.learning_starts: 100
       algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
-  - id: speed_ratio
-    text: DroQ swims at ≥ 85% of the best square wave's speed for Φ = 20° and 30° (mean over seeds)
+  - id: speed_ratio_simulator_protocol
+    text: In the simulator's episodes (400 × 20 ms), DroQ swims at ≥ 85% of the best square wave's speed for Φ = 20° and 30° (mean over seeds)
     figure: Fig. 10
     check:
       _target_: bioswim.analysis.claims.seed_mean_at_least
       metric: speed_ratio_to_best_square
       threshold: 0.85
       by: [amplitude_deg]
+      where: {protocol: swim_speed_simulator_rl}
+  - id: speed_ratio_robot_protocol
+    text: In the robot's episodes (128 × 50 ms, φc observed), DroQ swims at ≥ 85% of the best square wave's speed for Φ = 20° and 30° (mean over seeds)
+    figure: Fig. 10
+    check:
+      _target_: bioswim.analysis.claims.seed_mean_at_least
+      metric: speed_ratio_to_best_square
+      threshold: 0.85
+      by: [amplitude_deg]
+      where: {protocol: swim_speed_robot_rl}
 figures:
   - file: learning_curve.png
-    caption: Evaluation return against env steps, mean and range over seeds, per amplitude (Fig. 10a)
-    plot: {_target_: bioswim.analysis.plots.learning_curve, by: [amplitude_deg]}
+    caption: Evaluation return against env steps, mean and range over seeds, per protocol and amplitude (Fig. 10a)
+    plot: {_target_: bioswim.analysis.plots.learning_curve, by: [protocol, amplitude_deg]}
   - file: best_episode.png
-    caption: Command and speed in the best evaluation episode, per amplitude (Fig. 10b)
-    plot: {_target_: bioswim.analysis.plots.episode_trace, by: [amplitude_deg]}
+    caption: Command and speed in the best evaluation episode, per protocol and amplitude (Fig. 10b)
+    plot: {_target_: bioswim.analysis.plots.episode_trace, by: [protocol, amplitude_deg]}
   - file: learned_vs_square.png
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 12)
-    plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [amplitude_deg]}
+    plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [protocol, amplitude_deg]}
 tables:
   - _target_: bioswim.analysis.tables.group_means
-    title: The learned gait per amplitude, mean [95% bootstrap interval] over seeds
+    title: The learned gait per protocol and amplitude, mean [95% bootstrap interval] over seeds
     metrics: [mean_speed, speed_ratio_to_best_square, dominant_frequency_hz, frequency_ratio_to_best_square, bang_bang_fraction]
-    by: [amplitude_deg]
+    by: [protocol, amplitude_deg]

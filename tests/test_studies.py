@@ -32,6 +32,26 @@ def test_every_study_composes_and_validates(study, profile):
     assert len(set(plan.run_names)) == len(plan.run_names)
 
 
+def test_a_swept_groups_key_is_force_added_only_where_the_default_entry_lacks_it():
+    # fish_droq sweeps task entries that all have amplitude_deg; beaver_pitch's default task lacks episode_steps
+    droq = plan_sweep(["study=fish_droq", "profile=smoke"], [], validate=False)
+    assert "task.amplitude_deg=30" in droq.overrides
+    assert all("+" not in name for name in droq.run_names)  # run folders named by the keys as written
+    beaver = plan_sweep(["study=beaver_pitch", "profile=smoke"], [], validate=False)
+    assert "++task.episode_steps=20" in beaver.overrides
+
+
+def test_seed_mean_at_least_per_group_of_the_selected_rows():
+    from bioswim.analysis.claims import seed_mean_at_least
+
+    rows = [("sim", 20, 0.2), ("sim", 20, 0.4), ("robot", 20, 0.9), ("robot", 20, 0.8), ("robot", 30, 0.95)]
+    frame = pd.DataFrame([{"status": "ok", "protocol": p, "amplitude_deg": a, "ratio": r} for p, a, r in rows])
+    robot = seed_mean_at_least(frame, "ratio", 0.85, by=["amplitude_deg"], where={"protocol": "robot"})
+    assert robot.ok and robot.measured == {"amplitude_deg=20": pytest.approx(0.85), "amplitude_deg=30": 0.95}
+    assert "(protocol=robot)" in robot.expected
+    assert not seed_mean_at_least(frame, "ratio", 0.85, by=["amplitude_deg"], where={"protocol": "sim"}).ok
+
+
 @pytest.mark.parametrize("study", STUDIES)
 def test_every_study_runs_at_smoke_scale(study, tmp_path):
     folder = tmp_path / study

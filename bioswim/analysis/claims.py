@@ -114,10 +114,13 @@ def optimum_found(summary: pd.DataFrame, metric: str, over: str, by: list[str]) 
     return ClaimResult(expected, measured, ok)
 
 
-def seed_mean_at_least(summary: pd.DataFrame, metric: str, threshold: float, by: list[str] = ()) -> ClaimResult:
-    """The metric's mean over seeds is at least threshold, in every group of `by`."""
+def seed_mean_at_least(
+    summary: pd.DataFrame, metric: str, threshold: float, by: list[str] = (), where: dict[str, Any] | None = None
+) -> ClaimResult:
+    """The metric's mean over seeds is at least threshold, in every group of `by` (of the rows of `where`)."""
     expected = f"mean {metric} over seeds ≥ {threshold:g}" + (f", per {', '.join(by)}" if by else "")
-    means = _group_means(summary, metric, list(by))
+    expected += selection_text(where)
+    means = _group_means(select_rows(summary, where), metric, list(by))
     if not means:
         return ClaimResult(expected, "no finished runs", False)
     return ClaimResult(expected, means, all(v >= threshold for v in means.values()))

@@ -33,13 +33,9 @@ def launch_time(folder: Path, *overrides: str) -> float:
 
     As there, joblib's workers start while the jobs are validated.
     """
-    from bioswim.cli import launch_hydra
-    from bioswim.plan import plan_sweep
-    from hydra_plugins.bioswim_plugins.joblib_launcher import workers_started
+    from bioswim.cli import launch_hydra, validated_plan
 
-    plan = plan_sweep(["study=fish_speed", *overrides, f"hydra.sweep.dir={folder}"], [], validate=False)
-    with workers_started(plan.hydra_overrides):
-        plan.validate([])
+    plan = validated_plan(["study=fish_speed", *overrides, f"hydra.sweep.dir={folder}"], [])
     plan.write(["bench"])
     start = time.perf_counter()
     launch_hydra(plan.hydra_argv(), [])

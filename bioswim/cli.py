@@ -91,16 +91,12 @@ def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str]) 
 def run_study(overrides: list[str], config_dirs: list[Path], command: list[str]):
     """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""
     from bioswim.lock import study_lock
-    from bioswim.plan import plan_sweep
     from bioswim.provenance import PROVENANCE, now, provenance
     from bioswim.records import write_atomic
     from bioswim.study import aggregate
-    from hydra_plugins.bioswim_plugins.joblib_launcher import workers_started
 
     config_dirs = config_dirs + searchpath_dirs(overrides)
-    plan = plan_sweep(overrides, config_dirs, validate=False)
-    with workers_started(plan.hydra_overrides):  # the joblib launcher's workers start while the parent validates
-        plan.validate(config_dirs)
+    plan = validated_plan(overrides, config_dirs)
     with study_lock(plan.sweep_dir):
         plan.write(command)
         started = now()
@@ -109,6 +105,17 @@ def run_study(overrides: list[str], config_dirs: list[Path], command: list[str])
         launch_hydra(plan.hydra_argv(), config_dirs[:1])
         write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
         return aggregate(plan.sweep_dir), plan.sweep_dir
+
+
+def validated_plan(overrides: list[str], config_dirs: list[Path]):
+    """The study's sweep, every job validated; the joblib launcher's workers start meanwhile, when it is chosen."""
+    from bioswim.plan import plan_sweep
+    from hydra_plugins.bioswim_plugins.joblib_launcher import workers_started
+
+    plan = plan_sweep(overrides, config_dirs, validate=False)
+    with workers_started(plan.hydra_overrides):
+        plan.validate(config_dirs)
+    return plan
 
 
 def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path]) -> int:

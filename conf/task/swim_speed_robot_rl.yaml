@@ -1,5 +1,6 @@
-# The speed task in the protocol of the paper's robot experiments (seed 001, "B. Experimental results", Fig. 9-12): episodes of 128
-# steps of 50 ms, and the command φc observed beside the state (the robot observed φc and its markers).
+# The speed task in the protocol of the paper's robot experiments (seed 001, "B. Experimental results",
+# Fig. 9-12): episodes of 128 steps of 50 ms, and the command φc observed beside the state (the robot
+# observed φc and its markers).
 # 50 ms is not a multiple of fish_ode's 20-ms step: run it with robot.timestep_s=0.01 (or 0.05, 0.025).
 defaults:
   - swim_speed

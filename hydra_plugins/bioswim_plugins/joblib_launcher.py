@@ -65,7 +65,11 @@ def warm_up() -> int:
 
 
 def chosen_settings(hydra_overrides: Sequence[str]) -> DictConfig | None:
-    """The joblib launcher's settings when these hydra overrides choose it (`hydra/launcher=joblib`), else None."""
+    """The joblib launcher's settings when these hydra overrides choose it (`hydra/launcher=joblib`), else None.
+
+    Read from bioswim's joblib.yaml and the `hydra.launcher.*` overrides, without a Hydra composition (tens of
+    ms, serial); should another config folder change them, the launch starts workers of its own instead.
+    """
     parsed = parse_all(hydra_overrides)
     if not any(o.key_or_group == "hydra/launcher" and o.value() == "joblib" for o in parsed):
         return None

@@ -2,7 +2,8 @@
 
 Targets (issue 3): bioswim's PPO ≥ 0.95× the env-steps/s of a bare SB3 PPO script (same env and
 hyperparameters); PPO with 16 envs on bioswim's batched VecEnv ≥ 2× SB3's DummyVecEnv of 16 fish envs.
-All measured in this one process, one torch thread; DroQ's env-steps/s printed too.
+All measured in this one process, one torch thread; DroQ's env-steps/s printed too, and, to show what bounds
+the 16-env ratio, the env's share of PPO's time and both VecEnvs' own step rates.
 """
 
 from __future__ import annotations
@@ -12,9 +13,11 @@ import time
 from pathlib import Path
 
 import gymnasium as gym
+import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.vec_env import VecEnvWrapper
 
 import bioswim  # noqa: F401
 from bioswim.learn.droq import DroQ
@@ -24,6 +27,28 @@ from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.swim_speed import SwimSpeed
 
 TASK = {"amplitude_deg": 60.0, "episode_s": 8.0, "transient_s": 4.0}
+
+
+class TimedVecEnv(VecEnvWrapper):
+    """A VecEnv that counts the seconds its env spends stepping and resetting."""
+
+    def __init__(self, venv) -> None:
+        super().__init__(venv)
+        self.seconds = 0.0
+
+    def reset(self):
+        """Reset, timed."""
+        start = time.perf_counter()
+        observation = self.venv.reset()
+        self.seconds += time.perf_counter() - start
+        return observation
+
+    def step_wait(self):
+        """Step, timed."""
+        start = time.perf_counter()
+        result = self.venv.step_wait()
+        self.seconds += time.perf_counter() - start
+        return result
 
 
 def rate(learn, steps: int) -> float:
@@ -38,24 +63,47 @@ def main() -> None:
     torch.set_num_threads(1)
     steps = 40_960
     bare_env = gym.make("bioswim/FishSpeed-v0", **TASK)
-    bare = rate(lambda: PPO("MlpPolicy", bare_env, seed=0, device="cpu").learn(steps), steps)
-    with tempfile.TemporaryDirectory() as tmp:
-        learner = SB3Learner(
-            total_steps=steps,
-            eval_every_steps=5000,
-            reference="bioswim.control.waveform.compare_with_square_waves",
-            reference_options={"frequencies_hz": [1.4]},
-        )
-        ours = rate(lambda: learner.execute(SwimSpeed(FishODE(), **TASK), seed=0, run_dir=Path(tmp)), steps)
-    print(f"bare SB3 PPO script, 1 env:              {bare:7.0f} env-steps/s")
-    print(f"bioswim PPO (evaluation, TensorBoard):   {ours:7.0f} env-steps/s  ratio {ours / bare:.3f} (target ≥ 0.95)")
+
+    def bare() -> float:
+        return rate(lambda: PPO("MlpPolicy", bare_env, seed=0, device="cpu").learn(steps), steps)
+
+    def ours() -> float:
+        with tempfile.TemporaryDirectory() as tmp:
+            learner = SB3Learner(
+                total_steps=steps,
+                eval_every_steps=5000,
+                reference="bioswim.control.waveform.compare_with_square_waves",
+                reference_options={"frequencies_hz": [1.4]},
+            )
+            return rate(lambda: learner.execute(SwimSpeed(FishODE(), **TASK), seed=0, run_dir=Path(tmp)), steps)
+
+    PPO("MlpPolicy", bare_env, seed=0, device="cpu").learn(4096)  # warm-up: the first run in a process is slower
+    bare_rates, our_rates = [bare()], [ours()]  # then in the order A B B A, so a drift of the machine cancels
+    our_rates.append(ours())
+    bare_rates.append(bare())
+    bare_rate, our_rate = sum(bare_rates) / 2, sum(our_rates) / 2
+    print(f"bare SB3 PPO script, 1 env:              {bare_rate:7.0f} env-steps/s (two runs)")
+    print(
+        f"bioswim PPO (evaluation, TensorBoard):   {our_rate:7.0f} env-steps/s  ratio {our_rate / bare_rate:.3f} "
+        "(target ≥ 0.95)"
+    )
 
     n_envs, vec_steps = 16, 2 * 16 * 2048
-    dummy_env = make_vec_env("bioswim/FishSpeed-v0", n_envs=n_envs, env_kwargs=TASK)
-    dummy = rate(lambda: PPO("MlpPolicy", dummy_env, seed=0, device="cpu").learn(vec_steps), vec_steps)
+    dummy_env = TimedVecEnv(make_vec_env("bioswim/FishSpeed-v0", n_envs=n_envs, env_kwargs=TASK))
     batched_env = BatchedVecEnv(SwimSpeed(FishODE(), **TASK).vectorized(n_envs))
-    batched = rate(lambda: PPO("MlpPolicy", batched_env, seed=0, device="cpu").learn(vec_steps), vec_steps)
-    print(f"PPO, 16 envs, SB3 DummyVecEnv:           {dummy:7.0f} env-steps/s")
+
+    def ppo_rate(env) -> float:
+        return rate(lambda: PPO("MlpPolicy", env, seed=0, device="cpu").learn(vec_steps), vec_steps)
+
+    dummy_rates, batched_rates = [ppo_rate(dummy_env)], [ppo_rate(batched_env)]  # A B B A, as above
+    batched_rates.append(ppo_rate(batched_env))
+    start, dummy_env.seconds = time.perf_counter(), 0.0
+    dummy_rates.append(ppo_rate(dummy_env))
+    env_share = dummy_env.seconds / (time.perf_counter() - start)
+    dummy, batched = sum(dummy_rates) / 2, sum(batched_rates) / 2
+    print(f"PPO, 16 envs, SB3 DummyVecEnv:           {dummy:7.0f} env-steps/s (two runs)")
+    ceiling = 1 / (1 - env_share)
+    print(f"  of which stepping the 16 envs: {env_share:.0%}; a free env would make PPO {ceiling:.2f}× faster")
     print(
         f"PPO, 16 envs, bioswim BatchedVecEnv:     {batched:7.0f} env-steps/s  ratio {batched / dummy:.2f} (target ≥ 2)"
     )
@@ -70,6 +118,11 @@ def main() -> None:
 
     print(f"rollout collection alone, 16 envs: DummyVecEnv {collect(dummy_env):7.0f}, ", end="")
     print(f"BatchedVecEnv {collect(batched_env):7.0f} env-steps/s")
+    actions = np.zeros((n_envs, 1), dtype=np.float32)
+    for name, env in (("DummyVecEnv", dummy_env.venv), ("BatchedVecEnv", batched_env)):
+        env.reset()
+        steps_per_s = rate(lambda env=env: [env.step(actions) for _ in range(2000)], n_envs * 2000)
+        print(f"the env alone, 16 envs, {name}: {steps_per_s:9.0f} env-steps/s")
 
     droq_steps = 300
     droq = DroQ("MlpPolicy", bare_env, seed=0, device="cpu", gradient_steps=20, learning_starts=100)

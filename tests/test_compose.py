@@ -49,3 +49,4 @@ def test_jobs_do_not_share_their_configs(hydra_conf):
     first = composer.compose(["algo.frequency_hz=0.5"])
     second = composer.compose(["algo.frequency_hz=4.0"])
     assert (first.algo.frequency_hz, second.algo.frequency_hz) == (0.5, 4.0)
+    assert OmegaConf.is_struct(first) and OmegaConf.is_struct(second)  # an unknown key still fails as in Hydra

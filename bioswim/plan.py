@@ -94,7 +94,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) 
     spec = load_study(study_file)
     study = spec.resolved(profile)
 
-    lines = {"study": f"study={spec.name}", "profile": f"profile={profile}"}
+    lines = {"study": f"study={spec.name}", **profile_overrides(profile, config_dirs)}
     lines.update({key: f"{key}={value}" for key, value in study.fixed_overrides().items()})
     lines.update({key: f"{key}={value}" for key, value in study.sweep_overrides().items()})
     hydra_lines: dict[str, str] = {}
@@ -144,6 +144,13 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) 
     if validate:
         plan.validate(config_dirs)
     return plan
+
+
+def profile_overrides(profile: str, config_dirs: list[Path]) -> dict[str, str]:
+    """The profile's conf entry (conf/profile/NAME.yaml); a profile only a study defines takes full's, renamed."""
+    if any((folder / "profile" / f"{profile}.yaml").is_file() for folder in [CONF_DIR, *config_dirs]):
+        return {"profile": f"profile={profile}"}
+    return {"profile": "profile=full", "profile.name": f"profile.name={hydra_value(profile)}"}
 
 
 def entry_file_overrides(group: str, path: Path) -> dict[str, str]:

@@ -25,7 +25,7 @@ TRANSIENT_S, SWIM_S = 5.0, 15.0  # the pitch settles within a few cycles; it is 
 @pytest.fixture(scope="module")
 def robot() -> Beaver:
     beaver = Beaver()
-    beaver.set_gait(PaddlingGait().cycle_targets())  # what the pitch_hold task does with its gait
+    beaver.set_gait(PaddlingGait().cycle_targets())  # trimmed for the gait's cycle, as pitch_hold trims it
     return beaver
 
 

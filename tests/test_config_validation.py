@@ -278,7 +278,7 @@ def test_any_amplitude_beyond_the_servo_range_is_rejected(limit: float, data: st
 def test_any_non_negative_seed_is_accepted(seed: int) -> None:
     cfg = base_config()
     cfg.seed = seed
-    validate_run_config(cfg)
+    assert validate_run_config(cfg) == validate_run_config(base_config())  # accepted; the components unchanged
 
 
 @SETTINGS

@@ -7,8 +7,6 @@ import sys
 import time
 from pathlib import Path
 
-import pytest
-
 from bioswim.cli import main
 from bioswim.lock import study_lock
 
@@ -105,12 +103,11 @@ def test_a_full_disk_fails_the_run_cleanly_and_keeps_earlier_records(tmp_path, m
         assert path.read_text().startswith("{")  # each record whole JSON
 
 
-@pytest.mark.parametrize("profile", ["smoke"])
-def test_provenance_is_recorded_in_the_study_folder(tmp_path, profile):
+def test_provenance_is_recorded_in_the_study_folder(tmp_path):
     import json
 
     folder = tmp_path / "study"
-    assert main(["run", "study=fish_speed", f"profile={profile}", f"hydra.sweep.dir={folder}"]) == 0
+    assert main(["run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={folder}"]) == 0
     record = json.loads((folder / "provenance.json").read_text())
     keys = {"bioswim", "git_commit", "python", "numpy", "torch", "mujoco", "stable-baselines3", "gymnasium",
             "hydra-core", "cpu_count", "started", "ended", "command"}  # fmt: skip

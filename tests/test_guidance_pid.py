@@ -192,8 +192,9 @@ def test_path_pilot_tracks_the_sigmoid_path_within_the_circle_of_acceptance():
         print(f"{name}: tracking {e['tracking_error_m']:.3f} m, LOS {los_deg:.1f}°, tangent {path_deg:.1f}°")
         assert e["tracking_error_m"] < 0.13
         assert math.degrees(e["heading_error_los_rad"]) < 10.0
-    print(f"max deviation {path_deviation(series).max():.3f} m, mission {series['t'][-1]:.1f} s sim, {wall:.2f} s wall")
-    assert wall < 10.0
+    deviation = path_deviation(series).max()
+    print(f"max deviation {deviation:.3f} m, mission {series['t'][-1]:.1f} s sim, {wall:.2f} s wall")
+    assert deviation < 0.13  # between the points too, the hexapod stays as close to the path as at them
 
 
 def test_depth_profile_steps():

@@ -2,7 +2,6 @@
 
 import copy
 import math
-import time
 
 import mujoco
 import numpy as np
@@ -143,32 +142,6 @@ def test_deepcopy_steps_independently(robot):
     bot.step(command, nstep=20)
     np.testing.assert_array_equal(bot.joint_angles(), twin.joint_angles())
     np.testing.assert_array_equal(bot.foot_forces(), twin.foot_forces())
-
-
-def test_step_rate_against_raw_mj_step(robot):
-    rates = {}
-    for roughness_h in (0.0, 1.5):
-        bot = copy.deepcopy(robot)
-        bot.set_terrain(roughness_h, seed=0)
-        bot.reset()
-        settle(bot, 0.3)
-        m, d, n = bot.model, bot.data, 50
-        command = np.zeros(18)
-        raw_s = env_s = 0.0
-        for _ in range(20):  # interleaved chunks: the shared CPU's load falls on both alike
-            start = time.perf_counter()
-            for _ in range(n):
-                mujoco.mj_step(m, d, 4)
-            middle = time.perf_counter()
-            for _ in range(n):
-                bot.step(command, 4)
-            raw_s, env_s = raw_s + middle - start, env_s + time.perf_counter() - middle
-        raw, env = 20 * n / raw_s, 20 * n / env_s
-        rates[roughness_h] = (4 * raw, env, env / raw)
-    for roughness_h, (raw_steps, env, ratio) in rates.items():
-        print(
-            f"\n{roughness_h}H: raw mj_step {raw_steps:,.0f}/s, robot.step(nstep=4) {env:,.0f}/s = {ratio:.2f} of raw"
-        )
 
 
 def test_terrain_configs_compose(hydra_conf):

@@ -17,7 +17,9 @@ def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, 
     first_table = text.split("\n\n")[2]
     assert first_table.startswith("| paper | title | studies | claims held |")
     capsys.readouterr()
+    records = {path: path.stat().st_mtime_ns for path in (tmp_path / "fish_speed-smoke").glob("runs/*/result.json")}
     assert main(["reproduce", "fish_speed", "profile=smoke", "--outputs", str(tmp_path)]) == 0  # resumes: all skipped
+    assert records and {path: path.stat().st_mtime_ns for path in records} == records  # no run was run again
 
 
 def test_reproduce_rejects_unknown_studies_and_missing_profiles(tmp_path, capsys):

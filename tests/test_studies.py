@@ -24,12 +24,21 @@ def run_cli(*args: str) -> int:
     return main(list(args))
 
 
-@pytest.mark.parametrize("study", STUDIES)
-@pytest.mark.parametrize("profile", ["full", "smoke"])
-def test_every_study_composes_and_validates(study, profile):
+STUDY_PROFILES = [(s, p) for s in STUDIES for p in ["full", *load_study(list_studies()[s]).profiles]]
+
+
+@pytest.mark.parametrize(("study", "profile"), STUDY_PROFILES)
+def test_every_study_composes_and_validates_in_every_profile_it_declares(study, profile):
     plan = plan_sweep([f"study={study}", f"profile={profile}"], [])
     assert plan.run_names
     assert len(set(plan.run_names)) == len(plan.run_names)
+    assert f"profile.name={profile}" in plan.overrides or f"profile={profile}" in plan.overrides
+
+
+def test_a_profile_only_the_study_defines_runs_with_the_full_profiles_settings_under_its_own_name():
+    plan = plan_sweep(["study=hexapod_terrain", "profile=cluster"], [])  # no conf/profile/cluster.yaml
+    assert {"profile=full", "profile.name=cluster"} <= set(plan.overrides)
+    assert plan.profile == "cluster" and plan.sweep_dir.name == "hexapod_terrain-cluster"
 
 
 def test_a_swept_groups_key_is_force_added_only_where_the_default_entry_lacks_it():

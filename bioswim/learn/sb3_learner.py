@@ -222,8 +222,9 @@ def load_model(run_dir: Path, algorithm: str | None = None, best: bool = True, d
 
     The algorithm class is the run's own (`algo.algorithm` of its config.yaml) unless given.
     """
+    run_dir = Path(run_dir)
     if algorithm is None:
-        config = Path(run_dir) / "config.yaml"
+        config = run_dir / "config.yaml"
         if not config.is_file():
             raise ConfigError(f"{run_dir}: no config.yaml to tell the algorithm; give algorithm=")
         algorithm = yaml.safe_load(config.read_text())["algo"]["algorithm"]

@@ -75,7 +75,6 @@ LEGS = (
 )
 PARTS = ("coxa", "femur", "tibia")
 JOINTS = tuple(f"{leg}_{part}" for leg, *_ in LEGS for part in PARTS)
-TRIPODS = ((0, 2, 4), (1, 3, 5))  # legs of the two alternating tripods: lf, lr, rm and lm, rf, rr
 
 Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
@@ -345,10 +344,6 @@ class Hexapod(BindsViews):
     def joint_angles(self) -> np.ndarray:
         """The 18 joint angles in `JOINTS` order (rad, the module's joint convention)."""
         return self._qpos[7:].copy()
-
-    def joint_velocities(self) -> np.ndarray:
-        """The 18 joint speeds in `JOINTS` order (rad/s)."""
-        return self._qvel[6:].copy()
 
     def foot_forces(self) -> np.ndarray:
         """Each foot's touch sensor in `LEGS` order: the normal contact force on it (N)."""

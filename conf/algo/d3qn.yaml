@@ -14,7 +14,7 @@ reference_options: {}  # keyword options of that comparison (it takes none)
 normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
 normalize_rewards: false  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
-policy_kwargs:
+policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   net_arch: [128]  # shared hidden layers before the value and advantage streams (paper, Table 2: one of 128)
   dueling: true  # Q = V + A − mean A; false: SB3's plain Q-network (ablation)
 hyperparameters:  # passed to D3QN (SB3's DQN arguments plus double and exploration_decay_per_step)

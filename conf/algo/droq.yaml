@@ -12,12 +12,12 @@ n_envs: 1  # one env: every env step is followed by gradient_steps updates
 torch_threads: 1  # torch CPU threads of this run
 progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
 reference: bioswim.control.waveform.compare_with_square_waves  # the open-loop gait the learned one is compared with
-reference_options:
+reference_options:  # passed to the reference comparison (`reference` above)
   frequencies_hz: null  # square waves swept for that comparison; null: fish_speed's 0.1–5 Hz
 normalize_observations: true  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
 normalize_rewards: true  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
-policy_kwargs:
+policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   dropout_rate: 0.05  # dropout after each hidden linear layer of the critics (paper: 0.05)
   layer_norm: true  # layer norm after the dropout (DroQ)
   net_arch: [256, 256]  # hidden layers of actor and critics

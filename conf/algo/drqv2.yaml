@@ -9,12 +9,12 @@ n_envs: 1  # one env: every 2 env steps are followed by one update
 torch_threads: 1  # torch CPU threads of this run
 progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
 reference: bioswim.control.waveform.compare_with_square_waves  # the open-loop gait the learned one is compared with
-reference_options:
+reference_options:  # passed to the reference comparison (`reference` above)
   frequencies_hz: null  # square waves swept for that comparison; null: fish_speed's 0.1–5 Hz
 normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: auto  # torch device: cpu, cuda or auto (cuda when there is one)
 normalize_rewards: false  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
-policy_kwargs:
+policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   channels: 32  # channels of each 3×3 convolution of the encoder (DrQ-v2: 32)
   strides: [2, 1, 1, 1]  # one stride per convolution: four convolutions, the first strided (DrQ-v2)
   feature_dim: 50  # width of the trunk on the encoder's features: linear → layer norm → tanh (DrQ-v2: 50)

@@ -8,7 +8,7 @@ n_envs: 1  # envs stepped together; the fish runs them all in one numpy step
 torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
 progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
 reference: bioswim.control.waveform.compare_with_square_waves  # the open-loop gait the learned one is compared with
-reference_options:
+reference_options:  # passed to the reference comparison (`reference` above)
   frequencies_hz: null  # square waves swept for that comparison; null: fish_speed's 0.1–5 Hz
 normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)

@@ -4,7 +4,7 @@ defaults:
   - pitch_hold_sync
   - _self_
 
-gait:
+gait:  # the paddling gait the task modulates (bioswim.control.paddling.PaddlingGait)
   gait: alternate  # the legs half a cycle apart (paper §2.1)
 band_deg: 1.0  # the desired pitch band ±1° for alternate swimming (paper §2.2)
 action_frame: servo  # eq. 19's sign flips on leg 2 move both feet alike with the mirror-mounted servos

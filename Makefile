@@ -47,6 +47,7 @@ bench: $(STAMP) ## measure throughput and overheads (prints the figures the issu
 	$(BIN)/python bench/mujoco_studies.py
 	$(BIN)/python bench/beaver.py
 	$(BIN)/python bench/hexapod.py
+	$(BIN)/python bench/matsuoka_cpg.py
 	$(BIN)/python bench/launchers.py
 
 clean: ## remove outputs/ and caches (keeps .venv)

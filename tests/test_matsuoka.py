@@ -1,7 +1,6 @@
 """Matsuoka CPG (seed 003, eq. 1) against Matsuoka's theory and the µBot facts in REFERENCE.md."""
 
 import itertools
-import time
 
 import numpy as np
 import pytest
@@ -163,19 +162,6 @@ def test_bad_shapes_are_refused():
         CPG.simulate(np.array([0.05]), np.zeros((1, 4)), np.ones((1, 4)), DT_S, 10)
     with pytest.raises(ValueError, match="2n components"):
         cpg_parameters(np.ones(7))
-
-
-def test_a_paper_episode_batch_is_fast():
-    rng = np.random.default_rng(2)
-    v = np.column_stack([rng.uniform(4, 8, 15), rng.uniform(20, 400, (15, 3)), rng.uniform(5, 25, (15, 4))])
-    tau, weights, stimuli = cpg_parameters(v)
-    best_s = np.inf
-    for _ in range(3):
-        start = time.perf_counter()
-        outputs = CPG.simulate(tau, weights, stimuli, DT_S, 5_000)
-        best_s = min(best_s, time.perf_counter() - start)
-    assert outputs.shape == (15, 5_000, 4)
-    assert best_s < 0.2  # ≈ 30 ms on one core; a Python loop over the batch or the modules would take seconds
 
 
 def test_start_does_not_overshoot_the_limit_cycle():

@@ -75,7 +75,11 @@ def test_two_runs_at_once_one_refused_the_records_intact(tmp_path):
     deadline = time.monotonic() + 60
     while not list(folder.glob("runs/*/result.json")) and time.monotonic() < deadline:
         time.sleep(0.01)
-    second = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    os.kill(first.pid, signal.SIGSTOP)  # mid-sweep, holding the lock, however slowly the second one starts
+    try:
+        second = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    finally:
+        os.kill(first.pid, signal.SIGCONT)
     assert first.wait(timeout=180) == 0
     assert second.returncode == 2 and "in use by another bioswim run" in second.stderr
     assert main(["report", str(folder)]) == 0  # every record readable, the study complete

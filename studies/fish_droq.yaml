@@ -4,12 +4,14 @@
 # protocols: the paper's simulator's RL episode (400 steps of 20 ms, [x, x', α, α'] observed: REFERENCE.md's
 # setting for "SAC at UTD 20 reaches 0.9-0.95 by 3,500 steps") and the robot's (128 steps of 50 ms, φc
 # observed too). Each run compares its best evaluated episode with square waves on the same task.
-# Measured, 3,500 env steps: simulator protocol (seed 0, earlier runs at robot.timestep_s 0.02) 0.04-0.15 of
-# the best square wave's speed at Φ = 20-30° (SB3's own SAC at UTD 20: 0.39 at Φ = 60°, still rising);
-# robot protocol, 3 seeds: 0.72 [0.72, 0.73] at Φ = 20°, 0.80 [0.76, 0.83] at Φ = 30°, at 1.74-1.76 Hz
-# (best square wave: 1.8, 1.6 Hz). The learned gait is harmonic (the command peaks at 0.84-0.92 Φ), and on
-# these tasks the best sine wave reaches only 0.65 and 0.72 of the square wave's speed; the return still
-# rose at 3,500 steps.
+# Measured, 3,500 env steps, 3 seeds (mean [95% bootstrap interval] of the speed ratio to the best square
+# wave): simulator protocol 0.056 [0.046, 0.067] at Φ = 20°, 0.069 [0.045, 0.101] at Φ = 30°, no steady
+# oscillation learned (SB3's own SAC at UTD 20: 0.39 at Φ = 60°, still rising); robot protocol
+# 0.72 [0.72, 0.73] at Φ = 20°, 0.80 [0.76, 0.83] at Φ = 30°, at 1.71-1.79 Hz (best square wave: 1.8, 1.6 Hz).
+# The learned gait is harmonic (the command peaks at 0.84-0.92 Φ), and on these tasks the best sine wave
+# reaches only 0.65 and 0.72 of the square wave's speed. The budget limits it: with algo.total_steps=7000
+# (seed 0, robot protocol; its first 3,500 steps identical to the study's run) 0.82 at Φ = 20° and 0.89 at
+# Φ = 30°, the return rising ever more slowly (best at 6,500 and 7,000 steps; 45-50 minutes a run).
 # Full profile on this machine (2 cores): 15-30 minutes a run (3,500 env steps at 2-4 steps/s, depending
 # on what shares the CPU), 2 protocols × 2 amplitudes × 3 seeds = 12 runs ≈ 3-5 hours with two at a time.
 paper: 001_13bf22cc4fc1e7fe.txt
@@ -60,7 +62,7 @@ claims:
       where: {protocol: swim_speed_robot_rl}
 figures:
   - file: learning_curve.png
-    caption: Evaluation return against env steps, mean and range over seeds, per protocol and amplitude (Fig. 10a)
+    caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds, per protocol and amplitude (Fig. 10a)
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [protocol, amplitude_deg]}
   - file: best_episode.png
     caption: Command and speed in the best evaluation episode, per protocol and amplitude (Fig. 10b)

@@ -43,7 +43,7 @@ claims:
     check: {_target_: bioswim.analysis.claims.seed_mean_at_least, metric: speed_ratio_to_best_square, threshold: 0.7}
 figures:
   - file: learning_curve.png
-    caption: Evaluation return against env steps, mean and range over seeds (Fig. 6b)
+    caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds (Fig. 6b)
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [algo]}
   - file: best_episode.png
     caption: Command and speed in the best evaluation episode of the best seed

@@ -39,7 +39,7 @@ claims:
     check: {_target_: bioswim.analysis.claims.seed_mean_near_one, metric: frequency_ratio_to_best_square, tolerance: 0.25}
 figures:
   - file: learning_curve.png
-    caption: Evaluation return against env steps, mean and range over seeds (Fig. 6a)
+    caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds (Fig. 6a)
     plot: {_target_: bioswim.analysis.plots.learning_curve}
   - file: best_episode.png
     caption: Command and speed in the best evaluation episode of the best seed (Fig. 10b, 11)

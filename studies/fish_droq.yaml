@@ -10,8 +10,8 @@
 # 0.72 [0.72, 0.73] at Φ = 20°, 0.80 [0.76, 0.83] at Φ = 30°, at 1.71-1.79 Hz (best square wave: 1.8, 1.6 Hz).
 # The learned gait is harmonic (the command peaks at 0.84-0.92 Φ), and on these tasks the best sine wave
 # reaches only 0.65 and 0.72 of the square wave's speed. The budget limits it: with algo.total_steps=7000
-# (seed 0, robot protocol; its first 3,500 steps identical to the study's run) 0.82 at Φ = 20° and 0.89 at
-# Φ = 30°, the return rising ever more slowly (best at 6,500 and 7,000 steps; 45-50 minutes a run).
+# (seeds 0-1, robot protocol; their first 3,500 steps identical to the study's runs) 0.82, 0.80 at Φ = 20°
+# and 0.89, 0.86 at Φ = 30°, the return rising ever more slowly (45-50 minutes a run).
 # Full profile on this machine (2 cores): 15-30 minutes a run (3,500 env steps at 2-4 steps/s, depending
 # on what shares the CPU), 2 protocols × 2 amplitudes × 3 seeds = 12 runs ≈ 3-5 hours with two at a time.
 paper: 001_13bf22cc4fc1e7fe.txt

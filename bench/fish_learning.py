@@ -51,6 +51,14 @@ class TimedVecEnv(VecEnvWrapper):
         return result
 
 
+def in_abba_order(first, second) -> tuple[list[float], list[float]]:
+    """Two calls of each of two measurements, in the order A B B A, so that a drift of the machine cancels."""
+    a, b = [first()], [second()]
+    b.append(second())
+    a.append(first())
+    return a, b
+
+
 def rate(learn, steps: int) -> float:
     """Env steps per second of one call."""
     start = time.perf_counter()
@@ -78,9 +86,7 @@ def main() -> None:
             return rate(lambda: learner.execute(SwimSpeed(FishODE(), **TASK), seed=0, run_dir=Path(tmp)), steps)
 
     PPO("MlpPolicy", bare_env, seed=0, device="cpu").learn(4096)  # warm-up: the first run in a process is slower
-    bare_rates, our_rates = [bare()], [ours()]  # then in the order A B B A, so a drift of the machine cancels
-    our_rates.append(ours())
-    bare_rates.append(bare())
+    bare_rates, our_rates = in_abba_order(bare, ours)
     bare_rate, our_rate = sum(bare_rates) / 2, sum(our_rates) / 2
     print(f"bare SB3 PPO script, 1 env:              {bare_rate:7.0f} env-steps/s (two runs)")
     print(
@@ -95,11 +101,8 @@ def main() -> None:
     def ppo_rate(env) -> float:
         return rate(lambda: PPO("MlpPolicy", env, seed=0, device="cpu").learn(vec_steps), vec_steps)
 
-    dummy_rates, batched_rates = [ppo_rate(dummy_env)], [ppo_rate(batched_env)]  # A B B A, as above
-    batched_rates.append(ppo_rate(batched_env))
-    start, dummy_env.seconds = time.perf_counter(), 0.0
-    dummy_rates.append(ppo_rate(dummy_env))
-    env_share = dummy_env.seconds / (time.perf_counter() - start)
+    dummy_rates, batched_rates = in_abba_order(lambda: ppo_rate(dummy_env), lambda: ppo_rate(batched_env))
+    env_share = dummy_env.seconds / sum(vec_steps / r for r in dummy_rates)  # of both DummyVecEnv runs
     dummy, batched = sum(dummy_rates) / 2, sum(batched_rates) / 2
     print(f"PPO, 16 envs, SB3 DummyVecEnv:           {dummy:7.0f} env-steps/s (two runs)")
     ceiling = 1 / (1 - env_share)

@@ -69,10 +69,10 @@ def read_result(run_dir: Path) -> dict[str, Any] | None:
     return result if isinstance(result, dict) and result.get("status") in STATUSES else None
 
 
-def is_finished(run_dir: Path, digest: str) -> bool:
-    """True when the run ended `ok` with this config: a rerun may skip it."""
+def finished_config_hash(run_dir: Path) -> str | None:
+    """The config hash a run ended `ok` with (a rerun with that config may skip it), or None."""
     result = read_result(run_dir)
-    return result is not None and result["status"] == "ok" and result.get("config_hash") == digest
+    return result.get("config_hash") if result is not None and result["status"] == "ok" else None
 
 
 def write_series(path: Path, columns: dict[str, Any]) -> None:

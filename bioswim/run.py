@@ -28,7 +28,7 @@ from bioswim.records import (
     CONFIG,
     RESULT,
     config_hash,
-    is_finished,
+    finished_config_hash,
     json_safe,
     write_atomic,
     write_result,
@@ -88,8 +88,11 @@ def execute_run(cfg: DictConfig) -> str:
     run_dir = Path(HydraConfig.get().runtime.output_dir)
     resolved = OmegaConf.to_container(cfg, resolve=True)
     digest = config_hash(resolved)
-    if is_finished(run_dir, digest):
+    finished = finished_config_hash(run_dir)
+    if finished == digest:
         return "ok"
+    if finished is not None:
+        print(f"bioswim: {run_dir.name} finished with another config; running it again", file=sys.stderr)
     record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": {}}
     started = time.perf_counter()
     try:

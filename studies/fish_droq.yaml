@@ -12,6 +12,17 @@
 # reaches only 0.65 and 0.72 of the square wave's speed. The budget limits it: with algo.total_steps=7000
 # (seeds 0-1, robot protocol; their first 3,500 steps identical to the study's runs) 0.82, 0.80 at Φ = 20°
 # and 0.89, 0.86 at Φ = 30°, the return rising ever more slowly (45-50 minutes a run).
+# What holds the simulator protocol back (probes, Φ = 30°, seed 0, 3,500 env steps, one change each):
+#   400 × 20 ms, state (the study's run)                      0.10 at 0.08 Hz
+#   ... reward the speed over one step, not 1 s               0.11  task.reward_window_s=0.02
+#   ... φc observed too                                       0.10  task.observation=state_command
+#   160 × 50 ms (the same 8 s), state                         0.26  task.control_dt_s=0.05
+#   the robot protocol (128 × 50 ms) without φc observed      0.26  task=swim_speed_robot_rl task.observation=state
+#   the robot protocol (128 × 50 ms, φc observed)             0.83  (the study's run)
+# So (one seed each) DroQ learns the oscillation within this budget only with 50-ms commands and φc
+# observed; at 20 ms neither the reward's window nor observing φc helps. A 20-ms command moves the servo
+# ≤ 6.6° (16.6° in 50 ms), so one action changes the return little: consistent with Q-learning's action
+# gap shrinking with the control step (Tallec, Blier and Ollivier, ICML 2019).
 # Full profile on this machine (2 cores): 15-30 minutes a run (3,500 env steps at 2-4 steps/s, depending
 # on what shares the CPU), 2 protocols × 2 amplitudes × 3 seeds = 12 runs ≈ 3-5 hours with two at a time.
 paper: 001_13bf22cc4fc1e7fe.txt

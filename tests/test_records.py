@@ -5,7 +5,7 @@ import os
 import numpy as np
 import pytest
 
-from bioswim.records import config_hash, is_finished, read_result, write_atomic, write_result, write_series
+from bioswim.records import config_hash, finished_config_hash, read_result, write_atomic, write_result, write_series
 
 
 def test_a_write_that_fails_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
@@ -22,14 +22,14 @@ def test_a_write_that_fails_leaves_the_old_file_and_no_temporary(tmp_path, monke
     assert [p.name for p in tmp_path.iterdir()] == ["result.json"]
 
 
-def test_result_round_trip_and_finished_only_when_ok_with_the_same_hash(tmp_path):
+def test_result_round_trip_and_finished_hash_only_when_ok(tmp_path):
+    assert finished_config_hash(tmp_path) is None
     write_result(tmp_path, {"status": "ok", "config_hash": "abc", "metrics": {"v": np.float64(0.5), "n": float("nan")}})
     result = read_result(tmp_path)
     assert result["metrics"] == {"v": 0.5, "n": None}
-    assert is_finished(tmp_path, "abc")
-    assert not is_finished(tmp_path, "other")
+    assert finished_config_hash(tmp_path) == "abc"
     write_result(tmp_path, {"status": "failed", "config_hash": "abc", "metrics": {}})
-    assert not is_finished(tmp_path, "abc")
+    assert finished_config_hash(tmp_path) is None
 
 
 def test_unreadable_or_partial_results_count_as_absent(tmp_path):

@@ -128,16 +128,20 @@ def test_joblib_launcher_gives_the_same_summary_as_sequential_runs(tmp_path):
     assert (tmp_path / "joblib" / "summary.csv").read_bytes() == sequential
 
 
-def test_rerun_skips_finished_runs(tmp_path):
+def test_rerun_skips_finished_runs_and_says_which_it_runs_again(tmp_path, capsys):
     args = ["run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path}"]
     assert run_cli(*args) == 0
     results = sorted((tmp_path / "runs").glob("*/result.json"))
     stamps = [p.stat().st_mtime_ns for p in results]
+    capsys.readouterr()
     assert run_cli(*args) == 0
     assert [p.stat().st_mtime_ns for p in results] == stamps
-    # a changed config is not the same run: it is rerun
+    assert "running it again" not in capsys.readouterr().err
+    # a changed config is not the same run: it is rerun, and the rerun says so for each
     assert run_cli(*args, "task.reward_window_s=0.5") == 0
     assert all(p.stat().st_mtime_ns != s for p, s in zip(results, stamps, strict=True))
+    err = capsys.readouterr().err
+    assert err.count("finished with another config; running it again") == len(results)
 
 
 def test_killed_study_resumes_to_the_same_summary(tmp_path):

@@ -1,7 +1,12 @@
 # Seed 001, Fig. 5 (red circle) and 6b: DrQ-v2 from pixels, the simulator's top view (Fig. 4) at 84 × 84,
 # 3 stacked frames. The paper: it learns near the optimum. `full` is the paper's network, sized for a GPU
 # (about 0.5 updates/s on this CPU: days); `profile=cpu` is the reduced encoder of algo=drqv2_cpu, with
-# which the claim is checked on this machine: about 1.5 hours a seed (50k env steps, ≈ 7 updates/s), 3 seeds.
+# which the claim is checked on this machine: 63-68 minutes a seed on one core (50k env steps), 3 seeds.
+# Measured (cpu profile, outputs of 3 seeds): speed ratio to the best square wave 0.25 [0.016, 0.41] (mean
+# [95% bootstrap interval]; seeds 0.41, 0.016, 0.33): seed 0 learned a bang-bang wave at 0.14 Hz, seed 1 holds
+# one command (no swimming), seed 2 oscillates at 1.73 Hz (best square wave: 1.4 Hz), bang-bang 68% of the
+# time. The claim (≥ 0.7) fails; the mean return is still rising at 50k steps. In these 20-ms steps DroQ
+# also learns no steady oscillation within its budget (studies/fish_droq.yaml: its probes).
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 5, 6b
 description: DrQ-v2 from pixels of the simulator's drawing swims near the best square wave

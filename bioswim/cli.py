@@ -32,6 +32,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     reproduce.add_argument("studies", nargs="*", help="study names (default: all) and optionally profile=NAME")
     reproduce.add_argument("--outputs", type=Path, default=Path("outputs"), help="where the study folders go")
     reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
+    reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
     add_fit_parser(commands)
@@ -42,7 +43,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if argv[:1] == ["run"]:
             args = run_parser().parse_intermixed_args(argv[1:])
-            return run_command(args.overrides, [args.config_dir] if args.config_dir else [], argv)
+            return run_command(args.overrides, [args.config_dir] if args.config_dir else [], argv, args.rerun_stale)
         args = parser.parse_args(argv)
         if args.command == "list":
             return list_command(args.config_dir)
@@ -53,7 +54,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             return fit_command(args)
         if args.command == "reproduce":
-            return reproduce_command(args.studies, args.outputs, args.config_dir)
+            return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale)
         return report_command(args.path)
     except ConfigError as exc:
         print(f"bioswim: error: {exc}", file=sys.stderr)
@@ -65,6 +66,7 @@ def run_parser() -> argparse.ArgumentParser:
     run = argparse.ArgumentParser(prog="bioswim run", description="Run a study's sweep: bioswim run study=NAME ...")
     run.add_argument("--config-dir", "-cd", type=Path, help="a folder with your own conf groups and studies/")
     run.add_argument("--multirun", "-m", action="store_true", help="accepted from Hydra habit: run always sweeps")
+    run.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     run.add_argument("overrides", nargs="*", help="Hydra overrides: study=NAME, key=value, key=a,b,c")
     return run
 
@@ -81,15 +83,18 @@ def list_command(config_dirs: list[Path]) -> int:
     return 0
 
 
-def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str]) -> int:
+def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str], rerun_stale: bool = False) -> int:
     """Plan and validate the sweep, run it through Hydra, aggregate the study folder, print the claims."""
-    outcome, study_dir = run_study(overrides, config_dirs, ["bioswim", *argv])
+    outcome, study_dir = run_study(overrides, config_dirs, ["bioswim", *argv], rerun_stale)
     print_outcome(study_dir, outcome)
     return 0 if outcome.all_ok() else 1
 
 
-def run_study(overrides: list[str], config_dirs: list[Path], command: list[str]):
-    """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""
+def run_study(overrides: list[str], config_dirs: list[Path], command: list[str], rerun_stale: bool = False):
+    """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome.
+
+    Finished runs of another commit are kept and named on stderr, or run again with `rerun_stale`.
+    """
     from bioswim.lock import study_lock
     from bioswim.provenance import PROVENANCE, now, provenance
     from bioswim.records import write_atomic
@@ -98,6 +103,7 @@ def run_study(overrides: list[str], config_dirs: list[Path], command: list[str])
     config_dirs = config_dirs + searchpath_dirs(overrides)
     plan = validated_plan(overrides, config_dirs)
     with study_lock(plan.sweep_dir):
+        settle_stale_runs(plan.sweep_dir, plan.run_names, rerun_stale)
         plan.write(command)
         started = now()
         record = plan.sweep_dir / PROVENANCE
@@ -105,6 +111,32 @@ def run_study(overrides: list[str], config_dirs: list[Path], command: list[str])
         launch_hydra(plan.hydra_argv(), config_dirs[:1])
         write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
         return aggregate(plan.sweep_dir), plan.sweep_dir
+
+
+def settle_stale_runs(study_dir: Path, run_names: list[str], rerun_stale: bool) -> None:
+    """Say which finished runs another commit made; with rerun_stale, clear their result so that they run again."""
+    from bioswim.provenance import code_version
+    from bioswim.records import RESULT, read_result
+
+    current = code_version()["git_commit"]
+    stale = {}
+    for name in run_names:
+        result = read_result(study_dir / "runs" / name)
+        if result is not None and result.get("git_commit") != current:
+            stale[name] = result.get("git_commit") or "no commit recorded"
+    if not stale:
+        return
+    commits = ", ".join(sorted(set(stale.values())))
+    if rerun_stale:
+        for name in stale:
+            (study_dir / "runs" / name / RESULT).unlink()
+        print(f"bioswim: running again {len(stale)} finished runs of another commit ({commits})", file=sys.stderr)
+    else:
+        print(
+            f"bioswim: {len(stale)} finished runs come from another commit ({commits}); kept "
+            "(--rerun-stale runs them again)",
+            file=sys.stderr,
+        )
 
 
 def validated_plan(overrides: list[str], config_dirs: list[Path]):
@@ -118,7 +150,7 @@ def validated_plan(overrides: list[str], config_dirs: list[Path]):
     return plan
 
 
-def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path]) -> int:
+def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], rerun_stale: bool = False) -> int:
     """Run the named studies (default: every one) at a profile, skipping finished runs; write REPRODUCTION.md."""
     from bioswim.records import write_atomic
     from bioswim.reproduction import REPRODUCTION, render_reproduction
@@ -143,10 +175,18 @@ def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path]) 
         folder = outputs / (spec.name if profile == "full" else f"{spec.name}-{profile}")
         overrides = [f"study={spec.name}", f"profile={profile}", f"hydra.sweep.dir={folder}"]
         command = ["bioswim", "run", *overrides]
-        outcome, study_dir = run_study(overrides, config_dirs, command)
+        outcome, study_dir = run_study(overrides, config_dirs, command, rerun_stale)
         print_outcome(study_dir, outcome)
         all_ok = all_ok and outcome.all_ok()
-        results.append({"spec": spec, "folder": study_dir, "claims": outcome.claims, "counts": outcome.counts_text()})
+        results.append(
+            {
+                "spec": spec,
+                "folder": study_dir,
+                "claims": outcome.claims,
+                "counts": outcome.counts_text(),
+                "deviations": outcome.deviations,
+            }
+        )
     write_atomic(outputs / REPRODUCTION, render_reproduction(results, profile, outputs))
     print(f"\nreproduction: {outputs / REPRODUCTION}")
     return 0 if all_ok else 1
@@ -202,11 +242,13 @@ def launch_hydra(hydra_argv: list[str], config_dirs: list[Path]) -> None:
 
 
 def print_outcome(study_dir: Path, outcome) -> None:
-    """The claims table and where the study folder is."""
-    print(f"\n{outcome.spec.name}: {outcome.counts_text()} in {study_dir}")
+    """The profile, the claims (the paper's, then bioswim's own) with their verdicts, and where the report is."""
+    print(f"\n{outcome.spec.name} [profile {outcome.profile}: {outcome.spec.profile_description(outcome.profile)}]")
+    print(f"{outcome.counts_text()} in {study_dir}")
     width = max((len(c["id"]) for c in outcome.claims), default=5)
-    for claim in outcome.claims:
-        print(f"  {'HOLDS' if claim['ok'] else 'FAILS'}  {claim['id']:<{width}}  {claim['text']}")
+    for claim in sorted(outcome.claims, key=lambda c: c["kind"] != "paper"):
+        own = "  (bioswim's own check)" if claim["kind"] == "bioswim" else ""
+        print(f"  {claim['verdict'].upper():<12}  {claim['id']:<{width}}  {claim['text']}{own}")
     print(f"report: {study_dir / 'report.md'}")
 
 

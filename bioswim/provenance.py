@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import platform
 import subprocess
@@ -42,6 +43,12 @@ def git_commit(folder: Path) -> str:
     return commit + ("+dirty" if dirty else "")
 
 
+@functools.cache
+def code_version() -> dict[str, str]:
+    """The bioswim version and the commit it runs from (computed once per process: runs record it)."""
+    return {"bioswim_version": bioswim.__version__, "git_commit": git_commit(Path(bioswim.__file__).resolve().parent)}
+
+
 def now() -> str:
     """The current time, ISO 8601 in UTC."""
     return datetime.now(UTC).isoformat(timespec="seconds")
@@ -51,7 +58,7 @@ def provenance(command: list[str], started: str, ended: str | None = None) -> di
     """The record written beside a study's summary: versions, commit, CPUs, times and the command line."""
     return {
         "bioswim": bioswim.__version__,
-        "git_commit": git_commit(Path(bioswim.__file__).resolve().parent),
+        "git_commit": code_version()["git_commit"],
         "python": platform.python_version(),
         **{name: package_version(name) for name in PACKAGES},
         "platform": platform.platform(),

@@ -1,4 +1,4 @@
-"""outputs/REPRODUCTION.md: every study's claims, paper by paper, with a first table of papers × claims held."""
+"""outputs/REPRODUCTION.md: a scoreboard of papers × verdicts, then every study's claims and departures."""
 
 from __future__ import annotations
 
@@ -6,8 +6,8 @@ from pathlib import Path
 from typing import Any
 
 from bioswim.provenance import now
-from bioswim.study import format_measured
-from bioswim.study_spec import StudySpec
+from bioswim.report import VERDICT_WORDS, claims_table, deviations_section
+from bioswim.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
 
 REPRODUCTION = "REPRODUCTION.md"
 # the four papers (../shared/seeds/): file → title (the hexapod paper's text has none: its subject stands in)
@@ -31,39 +31,63 @@ def figure_for(spec: StudySpec, paper_figure: str) -> str | None:
     return spec.figures[0].file if spec.figures else None
 
 
+def tally(results: list[dict[str, Any]], kind: str) -> str:
+    """'3 hold, 2 fail, 1 inconclusive' for the claims of a kind over some studies' results."""
+    verdicts = [c["verdict"] for r in results for c in r["claims"] if c["kind"] == kind]
+    if not verdicts:
+        return "—"
+    return ", ".join(f"{verdicts.count(v)} {word}" for v, word in VERDICT_WORDS.items())
+
+
+def title_of(profile: str) -> str:
+    """The document's title: a smoke profile says that it is no reproduction."""
+    if profile == SMOKE:
+        return f"# Smoke run of the four papers' studies ({SMOKE_CAVEAT})"
+    return "# Reproduction of the four papers" + ("" if profile == "full" else f" (profile `{profile}`)")
+
+
 def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Path) -> str:
-    """The markdown: a table of papers × claims held, then per paper each study's claims and figures."""
+    """The markdown: a scoreboard of papers × verdicts, then per paper each study's claims, departures, figures."""
     papers = sorted({r["spec"].paper for r in results})
     lines = [
-        "# Reproduction of the four papers",
+        title_of(profile),
         "",
-        f"Profile `{profile}`, written {now()}. Each claim is computed from its study's own records; a claim",
-        "that fails is a result (see the study's report.md for what was measured and why).",
+        f"Profile `{profile}`, written {now()}. Each verdict is computed from its study's own records over its",
+        "runs (95% intervals: a bootstrap from 5 runs, a t-interval below); a claim that fails is a result (see",
+        "the study's report.md for what was measured and why). bioswim's own checks are counted apart.",
         "",
-        "| paper | title | studies | claims held |",
-        "|---|---|---|---|",
+        "| paper | title | studies | the paper's claims | bioswim's checks |",
+        "|---|---|---|---|---|",
     ]
     for paper in papers:
         rows = [r for r in results if r["spec"].paper == paper]
-        held = sum(c["ok"] for r in rows for c in r["claims"])
-        total = sum(len(r["claims"]) for r in rows)
         names = ", ".join(f"`{r['spec'].name}`" for r in rows)
-        lines.append(f"| `{paper}` | {PAPER_TITLES.get(paper, '')} | {names} | {held} of {total} |")
+        scores = f"{tally(rows, 'paper')} | {tally(rows, 'bioswim')}"
+        lines.append(f"| `{paper}` | {PAPER_TITLES.get(paper, '')} | {names} | {scores} |")
     for paper in papers:
         lines += ["", f"## `{paper}`: {PAPER_TITLES.get(paper, '')}"]
-        for result in (r for r in results if r["spec"].paper == paper):
-            spec, folder = result["spec"], Path(result["folder"])
-            relative = folder.relative_to(outputs) if folder.is_relative_to(outputs) else folder
-            lines += ["", f"### `{spec.name}`: {spec.description} ({spec.figure})", ""]
-            lines += [f"{result['counts']}, in `{relative}` ([report]({relative}/report.md)).", ""]
-            lines += ["| claim | paper | expected | measured | verdict | figure |", "|---|---|---|---|---|---|"]
-            for claim in result["claims"]:
-                figure = figure_for(spec, claim["figure"])
-                link = f"![{claim['figure']}]({relative}/figures/{figure})" if figure else ""
-                measured = format_measured(claim["measured"])
-                verdict = "**holds**" if claim["ok"] else "**fails**"
-                lines.append(
-                    f"| {claim['id']}: {claim['text']} | {claim['figure']} | {claim['expected']} | {measured} | "
-                    f"{verdict} | {link} |"
-                )
+        rows = [r for r in results if r["spec"].paper == paper]
+        for result in rows:
+            lines += study_section(result, outputs)
+        deviations = {(d.config, d.key): d for r in rows for d in r["deviations"]}
+        lines += ["", f"### Where the models of `{paper}` depart from the paper", ""]
+        lines += deviations_section(list(deviations.values()))[2:]
     return "\n".join(lines) + "\n"
+
+
+def study_section(result: dict[str, Any], outputs: Path) -> list[str]:
+    """One study's claims (the paper's, then bioswim's) with a figure link each."""
+    spec, folder = result["spec"], Path(result["folder"])
+    relative = folder.relative_to(outputs) if folder.is_relative_to(outputs) else folder
+    lines = ["", f"### `{spec.name}`: {spec.description} ({spec.figure})", ""]
+    lines += [f"{result['counts']}, in `{relative}` ([report]({relative}/report.md)).", ""]
+    links = {}
+    for claim in result["claims"]:
+        figure = figure_for(spec, claim["figure"])
+        links[claim["id"]] = f"![{claim['figure']}]({relative}/figures/{figure})" if figure else ""
+    for kind in ("paper", "bioswim"):
+        claims = [c for c in result["claims"] if c["kind"] == kind]
+        if claims:
+            lines += ["", f"{'The paper' if kind == 'paper' else 'bioswim'}: {tally([result], kind)}", ""]
+            lines += claims_table(claims, links)
+    return lines

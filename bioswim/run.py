@@ -23,6 +23,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from bioswim.config import build_component, import_target, validate_run_config
+from bioswim.provenance import code_version
 from bioswim.records import (
     COMMAND,
     CONFIG,
@@ -93,7 +94,7 @@ def execute_run(cfg: DictConfig) -> str:
         return "ok"
     if finished is not None:
         print(f"bioswim: {run_dir.name} finished with another config; running it again", file=sys.stderr)
-    record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": {}}
+    record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": {}, **code_version()}
     started = time.perf_counter()
     try:
         start_afresh(run_dir)

@@ -6,27 +6,30 @@ the folder), so `bioswim report PATH` rebuilds exactly what the end of a sweep w
 
 from __future__ import annotations
 
+import inspect
 import json
-import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 import yaml
 
-from bioswim.analysis.claims import ClaimResult
-from bioswim.analysis.plots import placeholder_figure
+from bioswim.analysis.claims import ClaimResult, select_rows
+from bioswim.analysis.plots import figure_mark, placeholder_figure
+from bioswim.analysis.statistics import FAILS, HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
+from bioswim.deviations import Deviation, study_deviations
 from bioswim.errors import ConfigError
 from bioswim.provenance import PROVENANCE
 from bioswim.records import PLAN, STUDY_COPY, json_safe, read_result, write_atomic
+from bioswim.report import FIGURES, render_report
 from bioswim.study_spec import StudySpec, load_study
 
 SUMMARY = "summary.csv"
 CLAIMS = "claims.json"
+VALUES = "values.json"
 REPORT = "report.md"
-FIGURES = "figures"
 
 
 @dataclass
@@ -48,6 +51,10 @@ class StudyOutcome:
     spec: StudySpec
     summary: pd.DataFrame
     claims: list[dict[str, Any]]
+    values: list[dict[str, Any]] = field(default_factory=list)
+    profile: str = "full"
+    deviations: list[Deviation] = field(default_factory=list)
+    commits: dict[str, list[str]] = field(default_factory=dict)
 
     def runs(self) -> pd.DataFrame:
         """One row per run (the summary may hold several per run: the points of a batch it swept itself)."""
@@ -61,6 +68,14 @@ class StudyOutcome:
         """'9 runs (1 failed, 8 ok)'."""
         by_status = ", ".join(f"{n} {status}" for status, n in self.counts().items())
         return f"{len(self.runs())} runs ({by_status})"
+
+    def verdict_counts(self, kind: str) -> dict[str, int]:
+        """How many claims of a kind (paper or bioswim) hold, fail and are inconclusive."""
+        counts = {HOLDS: 0, FAILS: 0, INCONCLUSIVE: 0}
+        for claim in self.claims:
+            if claim["kind"] == kind:
+                counts[claim["verdict"]] += 1
+        return counts
 
     def all_ok(self) -> bool:
         """True when every planned run finished `ok`."""
@@ -116,25 +131,87 @@ def read_points(run_dir: Path, table: str | None) -> list[dict[str, Any]] | None
     return pd.read_csv(run_dir / f"{table}.csv").to_dict("records")
 
 
+def accepted(function, kwargs: dict[str, Any], deterministic: bool) -> dict[str, Any]:
+    """A check's arguments, with `deterministic` added where the study is and the check takes it."""
+    if deterministic and "deterministic" in inspect.signature(function).parameters:
+        return {"deterministic": True, **kwargs}
+    return kwargs
+
+
+def planned_runs(summary: pd.DataFrame, where: dict[str, Any] | None) -> int:
+    """How many planned runs a claim's row selection covers (finished or not)."""
+    try:
+        rows = select_rows(summary, where)
+    except KeyError:
+        rows = summary
+    return int(rows["run"].nunique()) if "run" in rows else len(rows)
+
+
 def check_claims(spec: StudySpec, summary: pd.DataFrame) -> list[dict[str, Any]]:
-    """Decide each claim of the study from the summary."""
+    """Decide each claim of the study from the summary: its verdict, statistic and interval beside the paper's."""
     claims = []
     for claim in spec.claims:
+        function = import_target(claim.check.target)
+        kwargs = claim.check.kwargs()
         try:
-            result: ClaimResult = import_target(claim.check.target)(summary, **claim.check.kwargs())
+            result: ClaimResult = function(summary, **accepted(function, kwargs, spec.deterministic is not None))
         except KeyError as exc:  # a column no finished run wrote: nothing to decide the claim on
-            result = ClaimResult(claim.check.target.rsplit(".", 1)[-1], f"no finished run has {exc}", False)
+            name = claim.check.target.rsplit(".", 1)[-1]
+            result = ClaimResult(name, f"no finished run has {exc}", INCONCLUSIVE)
+        measured = json_safe(result.measured)
         claims.append(
             {
                 "id": claim.id,
+                "kind": claim.kind,
                 "text": claim.text,
                 "figure": claim.figure,
+                "paper": claim.paper,
+                "paper_value": json_safe(claim.paper_value),
+                "threshold": result.threshold,
+                "tolerance": claim.tolerance.model_dump() if claim.tolerance else None,
+                "looser": claim.looser,
+                "statistic": result.statistic,
+                "interval": intervals_of(measured),
+                "measured": measured,
+                "n_runs_planned": planned_runs(summary, kwargs.get("where")),
+                "n_runs_used": int(result.n_runs_used),
+                "verdict": result.verdict,
+                "ok": result.verdict == HOLDS,
                 "expected": result.expected,
-                "measured": json_safe(result.measured),
-                "ok": bool(result.ok),
             }
         )
     return claims
+
+
+def intervals_of(measured: Any) -> dict[str, list[float]] | None:
+    """The 95% interval of each group that has one."""
+    if not isinstance(measured, dict):
+        return None
+    found = {k: v["interval"] for k, v in measured.items() if isinstance(v, dict) and "interval" in v}
+    return found or None
+
+
+def measure_values(spec: StudySpec, summary: pd.DataFrame) -> list[dict[str, Any]]:
+    """The values the paper only reports, measured beside the paper's."""
+    values = []
+    for value in spec.values:
+        try:
+            measured = import_target(value.measure.target)(summary, **value.measure.kwargs())
+        except KeyError as exc:
+            measured = f"no finished run has {exc}"
+        entry = value.model_dump(exclude={"measure"})
+        values.append({**json_safe(entry), "measured": json_safe(measured)})
+    return values
+
+
+def run_commits(study_dir: Path, plan: dict[str, Any]) -> dict[str, list[str]]:
+    """The finished runs of each code version (commit) that ran them; 'not recorded' for older records."""
+    commits: dict[str, list[str]] = {}
+    for name in plan["runs"]:
+        result = read_result(study_dir / "runs" / name)
+        if result is not None:
+            commits.setdefault(result.get("git_commit") or "not recorded", []).append(name)
+    return commits
 
 
 def aggregate(study_dir: Path) -> StudyOutcome:
@@ -151,16 +228,19 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
     write_atomic(study_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
+    values = measure_values(spec, summary)
+    write_atomic(study_dir / VALUES, json.dumps(values, indent=1, ensure_ascii=False) + "\n")
     records = StudyRecords(study_dir, summary)
-    for figure in spec.figures:
-        path = study_dir / FIGURES / figure.file
-        try:
-            import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
-        except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
-            placeholder_figure(path, f"not drawn: no finished run has {exc}")
-    outcome = StudyOutcome(spec, summary, claims)
-    record = read_provenance(study_dir)
-    write_atomic(study_dir / REPORT, render_report(plan, outcome, record))
+    profile = plan["profile"]
+    with figure_mark(None if profile == "full" else f"profile: {profile}"):
+        for figure in spec.figures:
+            path = study_dir / FIGURES / figure.file
+            try:
+                import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
+            except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
+                placeholder_figure(path, f"not drawn: no finished run has {exc}")
+    outcome = StudyOutcome(spec, summary, claims, values, profile, study_deviations(spec), run_commits(study_dir, plan))
+    write_atomic(study_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome
 
 
@@ -176,57 +256,3 @@ def read_provenance(study_dir: Path) -> dict[str, Any] | None:
     except (OSError, ValueError):
         return None
     return record if isinstance(record, dict) else None
-
-
-def render_report(plan: dict[str, Any], outcome: StudyOutcome, record: dict[str, Any] | None = None) -> str:
-    """report.md: what was run, the claims (paper vs measured, verdict), tables, figures and provenance."""
-    spec = outcome.spec
-    lines = [
-        f"# {spec.name}: {spec.description}",
-        "",
-        f"Paper: `{spec.paper}`, {spec.figure}. Profile: `{plan['profile']}`. {outcome.counts_text()}.",
-        "",
-        f"Command: `{' '.join(plan['command'])}`",
-        "",
-        "## Claims",
-        "",
-        "| claim | paper | expected | measured | verdict |",
-        "|---|---|---|---|---|",
-    ]
-    for claim in outcome.claims:
-        verdict = "**holds**" if claim["ok"] else "**fails**"
-        lines.append(
-            f"| {claim['id']}: {claim['text']} | {claim['figure']} | {claim['expected']} | "
-            f"{format_measured(claim['measured'])} | {verdict} |"
-        )
-    for table_spec in spec.tables:
-        table = import_target(table_spec.target)(outcome.summary, **table_spec.kwargs())
-        lines += ["", f"## {table.attrs.get('title', 'Table')}", "", markdown_table(table)]
-    for figure in spec.figures:
-        lines += ["", f"## {figure.caption}", "", f"![{figure.caption}]({FIGURES}/{figure.file})"]
-    failed = outcome.summary[outcome.summary["status"] != "ok"]
-    if not failed.empty:
-        lines += ["", "## Runs that did not finish", "", markdown_table(failed)]
-    if record:
-        lines += ["", "## Provenance", "", "| | |", "|---|---|"]
-        lines += [
-            f"| {key} | {' '.join(value) if isinstance(value, list) else value} |" for key, value in record.items()
-        ]
-    return "\n".join(lines) + "\n"
-
-
-def format_measured(measured: Any) -> str:
-    """A claim's measured value on one table line."""
-    if isinstance(measured, dict):
-        return "; ".join(f"{k}: {format_measured(v)}" for k, v in measured.items())
-    if isinstance(measured, float):
-        return f"{measured:.4g}" if math.isfinite(measured) else str(measured)
-    return str(measured)
-
-
-def markdown_table(frame: pd.DataFrame) -> str:
-    """A DataFrame as a Markdown table, numbers to 4 significant digits."""
-    cells = [[f"{v:.4g}" if isinstance(v, float) else str(v) for v in row] for row in frame.itertuples(index=False)]
-    header = "| " + " | ".join(map(str, frame.columns)) + " |"
-    rule = "|" + "---|" * len(frame.columns)
-    return "\n".join([header, rule, *("| " + " | ".join(row) + " |" for row in cells)])

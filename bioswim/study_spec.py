@@ -4,15 +4,17 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from bioswim.config import STUDIES_DIR
 from bioswim.errors import ConfigError
 
 Scalar = str | int | float | bool
+SMOKE = "smoke"
+SMOKE_CAVEAT = "checks that the pipeline runs; verdicts are not a reproduction"
 HYDRA_WORDS = {"true", "false", "null", "inf", "nan", "+inf", "-inf"}  # words Hydra reads as other types
 
 
@@ -33,13 +35,46 @@ class Callable_(Strict):
         return dict(self.model_extra or {})
 
 
+class Tolerance(Strict):
+    """How far from the paper's number a check allows, and why."""
+
+    value: Scalar | list[Scalar]
+    reason: str
+
+
 class Claim(Strict):
-    """A claim of the paper and the check that decides it from the study's summary."""
+    """A claim and the check that decides it from the study's summary.
+
+    A paper claim quotes the paper (with its number, where it gives one); bioswim's own is a check the paper
+    does not make.
+    """
+
+    id: str
+    kind: Literal["paper", "bioswim"] = "paper"
+    text: str
+    paper: str = ""  # the paper's statement, quoted; required for a paper claim
+    paper_value: Any = None  # the paper's number(s), where it gives any
+    figure: str
+    tolerance: Tolerance | None = None
+    looser: str | None = None  # why the check stays looser than the paper's statement, where it does
+    check: Callable_
+
+    @model_validator(mode="after")
+    def _paper_claims_are_quoted(self) -> Claim:
+        if self.kind == "paper" and not self.paper.strip():
+            raise ValueError(f"claim {self.id}: a paper claim quotes the paper (paper: ...); else kind: bioswim")
+        return self
+
+
+class Value(Strict):
+    """A value the paper only reports (no claim): measured beside the paper's value, with no verdict."""
 
     id: str
     text: str
     figure: str
-    check: Callable_
+    paper: str
+    paper_value: Any = None
+    measure: Callable_
 
 
 class Figure(Strict):
@@ -92,8 +127,11 @@ class StudySpec(Strict):
     summary_rows: str | None = None
     # the summary's column for a swept key, where its default (the key's last component) is not the best name
     columns: dict[str, str] = {}
+    # why one seed decides this study's claims (every seed gives the same result), where that is so
+    deterministic: str | None = None
     profiles: dict[str, Profile] = {}
     claims: list[Claim] = []
+    values: list[Value] = []
     figures: list[Figure] = []
     tables: list[Callable_] = []
 
@@ -108,6 +146,15 @@ class StudySpec(Strict):
         if not seeds or min(seeds) < 0:
             raise ValueError("seeds must list at least one non-negative integer")
         return seeds
+
+    def profile_description(self, profile: str) -> str:
+        """What a profile is, in one line: `full` is paper scale; `smoke` says that its verdicts are no reproduction."""
+        if profile == "full":
+            return "paper scale"
+        described = self.profiles[profile].description if profile in self.profiles else ""
+        if profile == SMOKE:
+            return f"{described}; {SMOKE_CAVEAT}" if described else SMOKE_CAVEAT
+        return described
 
     def resolved(self, profile: str) -> StudySpec:
         """This study as the given profile runs it (the `full` profile is the study itself)."""

@@ -10,7 +10,7 @@ algo: d3qn
 sweep:
   algo.hyperparameters.double: [false, true]
   algo.policy_kwargs.dueling: [false, true]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # 5 seeds: a bootstrap interval over them
 profiles:
   smoke:
     description: 300 training steps, 20-step episodes, one seed
@@ -22,7 +22,8 @@ profiles:
       algo.hyperparameters.learning_starts: 50
 claims:
   - id: d3qn_at_least_dqn
-    text: D3QN (double + dueling) holds the pitch in the band at least as well as plain DQN
+    kind: bioswim
+    text: D3QN (double + dueling) holds the pitch in the band at least as well as plain DQN (the paper compares no variants)
     figure: Fig. 11
     check:
       _target_: bioswim.analysis.claims.greater_than

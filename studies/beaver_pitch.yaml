@@ -17,7 +17,7 @@ overrides:
   algo.reference: bioswim.control.pitch_baselines.compare_with_baselines
 sweep:
   task: [pitch_hold_sync, pitch_hold_alternate]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # 5 seeds: a bootstrap interval over them
 profiles:
   smoke:
     description: 300 training steps, 20-step episodes, one seed
@@ -28,7 +28,41 @@ profiles:
       algo.eval_every_steps: 150
       algo.hyperparameters.learning_starts: 50
 claims:
+  - id: stays_in_band
+    text: With the learned controller the pitch stays in the band (±6° synchronous, ±1° alternate) from step 30 of the 100 test steps on, in every run
+    paper: it can swim stably after 30 steps and the pitch angle can maintain
+    paper_value: stable after 30 steps, within [−6°, 6°] (synchronous) and [−1°, 1°] (alternate)
+    figure: Fig. 11
+    check:
+      _target_: bioswim.analysis.claims.every_run
+      metrics: [steps_to_stable]
+      op: "<="
+      threshold: 30
+      where: {controller: learned}
+  - id: alternate_learns_better
+    text: The alternate gait settles into its band sooner than the synchronous gait does into its own (fewer steps to stable)
+    paper: However, alternate swimming has a significantly better learning effect due to its alternate swinging mode.
+    paper_value: no number ("significantly better")
+    figure: Fig. 9-10
+    check:
+      _target_: bioswim.analysis.claims.greater_than
+      metric: steps_to_stable
+      larger: {gait: synchronous}
+      smaller: {gait: alternate}
+      where: {controller: learned}
+  - id: swims_while_stabilized
+    text: With the learned controller the robot still swims forward (mean forward speed > 0), in every run
+    paper: can be stabilized while maintaining a certain swimming speed
+    paper_value: no number ("a certain swimming speed")
+    figure: Fig. 11
+    check:
+      _target_: bioswim.analysis.claims.every_run
+      metrics: [mean_forward_speed]
+      op: ">"
+      threshold: 0.0
+      where: {controller: learned}
   - id: range_halved
+    kind: bioswim
     text: With the learned controller the pitch range is at most half the plain gait's, for both gaits
     figure: Fig. 11
     check:
@@ -37,21 +71,10 @@ claims:
       numerator: {controller: learned}
       denominator: {controller: gait_only}
       by: [gait]
-      at_most: 0.5
-  - id: stays_in_band
-    text: After stabilizing, the learned controller keeps the pitch within ±6° (synchronous) and ±1° (alternate)
-    figure: Fig. 11
-    check: {_target_: bioswim.analysis.claims.all_true, metric: stable, by: [gait], where: {controller: learned}}
-  - id: alternate_learns_better
-    text: The alternate gait learns better than the synchronous (a larger in-band fraction)
-    figure: Fig. 9-10
-    check:
-      _target_: bioswim.analysis.claims.greater_than
-      metric: in_band_fraction
-      larger: {gait: alternate}
-      smaller: {gait: synchronous}
-      where: {controller: learned}
+      op: "<="
+      threshold: 0.5
   - id: speed_kept
+    kind: bioswim
     text: The learned controller keeps ≥ 70% of the plain gait's forward speed, for both gaits
     figure: Fig. 11
     check:
@@ -60,17 +83,30 @@ claims:
       numerator: {controller: learned}
       denominator: {controller: gait_only}
       by: [gait]
-      at_least: 0.7
+      op: ">="
+      threshold: 0.7
   - id: more_than_a_trim
-    text: Learning holds the pitch in the band at least as well as the best constant action loop, for both gaits
+    kind: bioswim
+    text: Learning holds the pitch in the band more of the time than the best constant action loop, for both gaits
     figure: Fig. 11
     check:
-      _target_: bioswim.analysis.claims.ratio_between
+      _target_: bioswim.analysis.claims.greater_than
       metric: in_band_fraction
-      numerator: {controller: learned}
-      denominator: {controller: best_constant}
+      larger: {controller: learned}
+      smaller: {controller: best_constant}
       by: [gait]
-      at_least: 1.0
+values:
+  - id: plain_gait_pitch_range
+    text: The plain gait's pitch over the 100 test steps, lowest and highest (deg), per gait
+    paper: The pitch attitude change of the robot without reinforcement learning can reach to
+    paper_value: "[−3°, 16°] synchronous, [−1°, 16°] alternate"
+    figure: Fig. 11
+    measure:
+      _target_: bioswim.analysis.values.range_of
+      low: pitch_min_deg
+      high: pitch_max_deg
+      by: [gait]
+      where: {controller: gait_only}
 figures:
   - file: loss.png
     caption: Training loss of each D3QN run, smoothed with factor 0.9 (Fig. 8)

@@ -39,7 +39,7 @@ sweep:
   task.amplitude_deg: [20, 30]
 columns:
   task: protocol
-seeds: [0, 1, 2]
+seeds: [0, 1, 2]  # 3, not 5: a run takes 15-30 minutes here (t-intervals over 3 seeds)
 profiles:
   smoke:
     description: 300 env steps at 2 updates per step, one seed, one amplitude, both protocols, a coarse reference
@@ -53,24 +53,41 @@ profiles:
       algo.hyperparameters.learning_starts: 100
       algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
-  - id: speed_ratio_simulator_protocol
-    text: In the simulator's episodes (400 × 20 ms), DroQ swims at ≥ 85% of the best square wave's speed for Φ = 20° and 30° (mean over seeds)
+  - id: learns_to_oscillate
+    text: In the robot's episodes DroQ learns a steady stroke, each seed within 50% of the best square-wave frequency
+    paper: the agent was able to rapidly learn how to oscillate the fin harmonically and swim in a straight line.
+    paper_value: an oscillating fin (the paper gives no frequency or speed for DroQ)
     figure: Fig. 10
+    tolerance: {value: 0.5, reason: "the paper gives no number: any steady stroke within a factor 1.5 of the optimum counts as having learned to oscillate"}
     check:
-      _target_: bioswim.analysis.claims.seed_mean_at_least
-      metric: speed_ratio_to_best_square
-      threshold: 0.85
+      _target_: bioswim.analysis.claims.near_over_seeds
+      metric: frequency_ratio_to_best_square
+      target: 1.0
+      tolerance: 0.5
       by: [amplitude_deg]
-      where: {protocol: swim_speed_simulator_rl}
+      where: {protocol: swim_speed_robot_rl}
   - id: speed_ratio_robot_protocol
-    text: In the robot's episodes (128 × 50 ms, φc observed), DroQ swims at ≥ 85% of the best square wave's speed for Φ = 20° and 30° (mean over seeds)
+    kind: bioswim
+    text: In the robot's episodes (128 × 50 ms, φc observed) DroQ reaches ≥ 85% of the best square wave's speed, per Φ
     figure: Fig. 10
     check:
-      _target_: bioswim.analysis.claims.seed_mean_at_least
+      _target_: bioswim.analysis.claims.mean_over_seeds
       metric: speed_ratio_to_best_square
+      op: ">="
       threshold: 0.85
       by: [amplitude_deg]
       where: {protocol: swim_speed_robot_rl}
+  - id: speed_ratio_simulator_protocol
+    kind: bioswim
+    text: In the simulator's episodes (400 × 20 ms, true state; the paper ran DroQ on the robot only) DroQ reaches ≥ 85% of the best square wave's speed, per Φ
+    figure: Fig. 10
+    check:
+      _target_: bioswim.analysis.claims.mean_over_seeds
+      metric: speed_ratio_to_best_square
+      op: ">="
+      threshold: 0.85
+      by: [amplitude_deg]
+      where: {protocol: swim_speed_simulator_rl}
 figures:
   - file: learning_curve.png
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds, per protocol and amplitude (Fig. 10a)

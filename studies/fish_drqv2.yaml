@@ -20,7 +20,7 @@ overrides:
 sweep:
   algo: [drqv2]
   task.amplitude_deg: [60]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2]  # 3, not 5: a run takes 15-30 minutes (DroQ) or an hour (DrQ-v2 cpu) here; t-intervals
 profiles:
   cpu:
     description: the reduced encoder sized for a 2-core CPU (algo=drqv2_cpu)
@@ -43,9 +43,19 @@ profiles:
       algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: speed_ratio
-    text: DrQ-v2 from pixels swims at ≥ 70% of the best square wave's speed (mean over seeds; paper - near optimal)
+    text: DrQ-v2 from pixels swims near the best square wave's speed, within 10%
+    paper: We can also confirm that PPO was able to find the optimal frequency, while DrQv2 a near optimal one.
+    paper_value: near 1.0 × the best square wave's speed (a "near optimal" frequency)
     figure: Fig. 5, 6b
-    check: {_target_: bioswim.analysis.claims.seed_mean_at_least, metric: speed_ratio_to_best_square, threshold: 0.7}
+    tolerance: {value: 0.1, reason: "a near-optimal frequency: within the band where the square wave keeps 90% of its peak speed"}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: 0.9}
+  - id: best_frequency
+    text: Each seed's learned frequency is within 20% of the best square-wave frequency
+    paper: We can also confirm that PPO was able to find the optimal frequency, while DrQv2 a near optimal one.
+    paper_value: near 1.0 × the best square-wave frequency
+    figure: Fig. 5, 6b
+    tolerance: {value: 0.2, reason: "the half-width of the band where the square wave keeps 90% of its peak speed (1.1-1.7 Hz at Φ = 60°)"}
+    check: {_target_: bioswim.analysis.claims.near_over_seeds, metric: frequency_ratio_to_best_square, target: 1.0, tolerance: 0.2}
 figures:
   - file: learning_curve.png
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds (Fig. 6b)

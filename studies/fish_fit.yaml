@@ -10,7 +10,7 @@ task: swim_speed
 algo: fit_recovery
 sweep:
   algo.noise_deg: [0.5]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # 5 seeds: a bootstrap interval over them
 profiles:
   smoke:
     description: one seed, 6 s traces
@@ -19,19 +19,19 @@ profiles:
       algo.duration_s: 6.0
 claims:
   - id: fin_parameters
-    text: λ, Ω, Δ, ω0 and ξ are recovered within 5% (noise 0.5°), every seed, with their stderr reported
-    figure: Fig. 2b
+    kind: bioswim
+    text: Fitted back from traces synthesized with the paper's values (noise 0.5°), λ, Ω, Δ, ω0 and ξ are within 5% of them in every run
+    figure: Fig. 2
     check:
-      _target_: bioswim.analysis.claims.all_at_most
+      _target_: bioswim.analysis.claims.every_run
       metrics: [lambda_error, Omega_error, Delta_error, omega0_error, xi_error]
+      op: "<="
       threshold: 0.05
   - id: thrust_and_drag
-    text: Ct and Cd are recovered within 5%, every seed
-    figure: Fig. 2a
-    check:
-      _target_: bioswim.analysis.claims.all_at_most
-      metrics: [Ct_error, Cd_error]
-      threshold: 0.05
+    kind: bioswim
+    text: Fitted back from synthesized thrust and drag tables, Ct and Cd are within 5% of the values they were made with, in every run
+    figure: Fig. 2
+    check: {_target_: bioswim.analysis.claims.every_run, metrics: [Ct_error, Cd_error], op: "<=", threshold: 0.05}
 tables:
   - _target_: bioswim.analysis.tables.parameter_table
     title: Fitted parameters (mean over seeds) with stderr, against the values synthesized

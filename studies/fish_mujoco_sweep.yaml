@@ -17,7 +17,8 @@ overrides:
   task.transient_s: 10.0
 sweep:
   robot.tail_stiffness_nm_per_rad: [1.5e-3, 2.8e-3, 5.0e-3, 1.0e-2, 2.0e-2]  # 2.8e-3: the fish's own fin
-seeds: [0]  # open-loop waves on a deterministic model: one seed
+seeds: [0]
+deterministic: open-loop waves on a model with no randomness, so every seed gives the same result
 profiles:
   smoke:
     description: two stiffnesses, four frequencies, 4 s swims
@@ -29,30 +30,35 @@ profiles:
       algo.frequencies_hz: [0.5, 1.6, 3.0, 4.5]
 claims:
   - id: square_fastest
-    text: The square wave gives the highest mean speed at ≥ 80% of the swept frequencies (the fish's own fin)
+    text: With the fin's own stiffness, the square wave is the fastest at every swept frequency
+    paper: It can be deduced that the square wave control is the most effective, surpassing both the sinusoidal and the triangular forcings.
+    paper_value: every frequency ("surpassing both")
     figure: Fig. 8
     check:
-      _target_: bioswim.analysis.claims.wins_at_fraction
+      _target_: bioswim.analysis.claims_sweeps.wins_at_fraction
       metric: mean_speed
       contender: {waveform: square}
       over: frequency_hz
       by: [tail_stiffness_nm_per_rad]
-      min_fraction: 0.8
-      where: {tail_stiffness_nm_per_rad: 2.8e-3}
+      min_fraction: 1.0
+      where: {tail_stiffness_nm_per_rad: 0.0028}
   - id: interior_best_frequency
-    text: Every waveform has a best frequency strictly inside the swept range (the fish's own fin)
+    text: With the fin's own stiffness, the square wave has a best frequency strictly inside the swept range
+    paper: a peak frequency in forcing exist which can be rationalized due to the fin elasticity (compliant part)
+    paper_value: a peak inside the sweep (the text gives no number)
     figure: Fig. 8
     check:
-      _target_: bioswim.analysis.claims.interior_optimum
+      _target_: bioswim.analysis.claims_sweeps.interior_optimum
       metric: mean_speed
       over: frequency_hz
-      by: [tail_stiffness_nm_per_rad, waveform]
-      where: {tail_stiffness_nm_per_rad: 2.8e-3}
+      by: [tail_stiffness_nm_per_rad]
+      where: {tail_stiffness_nm_per_rad: 0.0028, waveform: square}
   - id: best_frequency_follows_stiffness
-    text: The square wave's best frequency rises with the compliant joint's stiffness (the fin's elasticity sets the peak)
+    kind: bioswim
+    text: The square wave's best frequency rises with the fin's stiffness (the paper explains the peak by the fin's elasticity but sweeps no stiffness)
     figure: Fig. 8
     check:
-      _target_: bioswim.analysis.claims.optimum_moves_with
+      _target_: bioswim.analysis.claims_sweeps.optimum_moves_with
       metric: mean_speed
       over: frequency_hz
       along: tail_stiffness_nm_per_rad

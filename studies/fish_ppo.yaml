@@ -14,7 +14,7 @@ overrides:
 sweep:
   algo: [ppo]
   task.amplitude_deg: [60]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # 5 seeds: a bootstrap interval over them
 profiles:
   smoke:
     description: 4k env steps, one seed, a coarse square-wave reference
@@ -26,17 +26,33 @@ profiles:
       algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: speed_ratio
-    text: The learned gait swims at ≥ 90% of the best square wave's speed (mean over seeds)
+    text: The learned gait swims at the best square wave's speed (the optimal policy), within 5%
+    paper: Learning from true state converges rapidly to the optimal policy
+    paper_value: 1.0 × the best square wave's speed (the optimal policy)
     figure: Fig. 6a, 12
-    check: {_target_: bioswim.analysis.claims.seed_mean_at_least, metric: speed_ratio_to_best_square, threshold: 0.9}
+    tolerance: {value: 0.05, reason: "the square wave's speed stays within 5% of its peak over 1.15-1.6 Hz, so speed places the optimum no finer"}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: 0.95}
+  - id: no_gait_beats_square
+    text: No learned gait is faster than the best square wave (bang-bang is optimal), within 1%
+    paper: Both simulation and experimental validation prove that bang-bang control is optimal.
+    paper_value: ≤ 1.0 × the best square wave's speed
+    figure: Fig. 12
+    tolerance: {value: 0.01, reason: "the reference sweep's frequency grid misses the square wave's true peak by up to 0.3%"}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: "<=", threshold: 1.01}
   - id: bang_bang
-    text: The learned command sits at ±Φ at least 75% of the time (mean over seeds)
+    text: The learned command is a square wave, at ±Φ in ≥ 94% of the steps
+    paper: The resulting swimming gait in a square wave control also known as "bang-bang" control
+    paper_value: a square wave (at ±Φ in every step)
     figure: Fig. 12
-    check: {_target_: bioswim.analysis.claims.seed_mean_at_least, metric: bang_bang_fraction, threshold: 0.75}
+    tolerance: {value: 0.06, reason: "one intermediate command per transition at the optimum's half-period of about 18 steps of 20 ms (17/18)"}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: bang_bang_fraction, op: ">=", threshold: 0.94}
   - id: best_frequency
-    text: The learned frequency is within 25% of the best square-wave frequency (mean over seeds)
+    text: Each seed's learned frequency is within 15% of the best square-wave frequency
+    paper: We can also confirm that PPO was able to find the optimal frequency, while DrQv2 a near optimal one.
+    paper_value: 1.0 × the best square-wave frequency
     figure: Fig. 12
-    check: {_target_: bioswim.analysis.claims.seed_mean_near_one, metric: frequency_ratio_to_best_square, tolerance: 0.25}
+    tolerance: {value: 0.15, reason: "the half-width of the band where the square wave keeps 95% of its peak speed (-18%, +14%)"}
+    check: {_target_: bioswim.analysis.claims.near_over_seeds, metric: frequency_ratio_to_best_square, target: 1.0, tolerance: 0.15}
 figures:
   - file: learning_curve.png
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds (Fig. 6a)

@@ -14,7 +14,7 @@ overrides:
 sweep:
   algo: [ppo_discrete]
   task.amplitude_deg: [40]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # 5 seeds: a bootstrap interval over them
 profiles:
   smoke:
     description: 4k env steps, one seed, a coarse square-wave reference
@@ -26,13 +26,26 @@ profiles:
       algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: bang_bang
-    text: The policy uses ±Φ for at least 80% of the steps (mean over seeds)
+    text: The learned command is a square wave, at ±Φ in ≥ 94% of the steps
+    paper: The inference results are shown in fig. 11, where PPO was successful to find square wave policy.
+    paper_value: a square wave (never the 0 command)
     figure: Fig. 11
-    check: {_target_: bioswim.analysis.claims.seed_mean_at_least, metric: bang_bang_fraction, threshold: 0.8}
+    tolerance: {value: 0.06, reason: "one 0 command per transition at the optimum's half-period of about 16 steps of 20 ms (15/16)"}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: bang_bang_fraction, op: ">=", threshold: 0.94}
   - id: best_frequency
-    text: The learned frequency is within 25% of the best square-wave frequency (mean over seeds)
-    figure: Fig. 12
-    check: {_target_: bioswim.analysis.claims.seed_mean_near_one, metric: frequency_ratio_to_best_square, tolerance: 0.25}
+    text: Each seed's learned frequency is within 15% of the best square-wave frequency
+    paper: RL is able to find near optimal frequency that is limited by the coarse granularity of the sampling interval.
+    paper_value: near the optimum (2.74 Hz on the robot, 50-ms steps)
+    figure: Fig. 11, 12
+    tolerance: {value: 0.15, reason: "the half-width of the band where the square wave keeps 95% of its peak speed; 20-ms steps quantize it by under 7%"}
+    check: {_target_: bioswim.analysis.claims.near_over_seeds, metric: frequency_ratio_to_best_square, target: 1.0, tolerance: 0.15}
+  - id: speed_ratio
+    text: The learned gait swims near the best square wave's speed, within 5%
+    paper: RL is able to find near optimal frequency
+    paper_value: near 1.0 × the best square wave's speed
+    figure: Fig. 11, 12
+    tolerance: {value: 0.05, reason: "the square wave keeps 95% of its peak speed across the frequencies the paper's 'near optimal' allows"}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: 0.95}
 figures:
   - file: learning_curve.png
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds

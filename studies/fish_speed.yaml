@@ -15,7 +15,8 @@ sweep:
   algo.frequency_hz: [0.1, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.6, 2.8,
                       3.0, 3.2, 3.4, 3.6, 3.8, 4.0, 4.2, 4.4, 4.6, 4.8, 5.0]
   task.amplitude_deg: [20, 30, 40, 60]
-seeds: [0]  # the ODE and the waves are deterministic: one seed
+seeds: [0]
+deterministic: the ODE and the waves have no randomness, so every seed gives the same result
 profiles:
   smoke:
     description: three frequencies at one amplitude, 10 s episodes
@@ -27,28 +28,45 @@ profiles:
       task.transient_s: 5.0
 claims:
   - id: square_fastest
-    text: The square wave gives the highest mean speed at ≥ 90% of the swept frequencies, for every amplitude
+    text: The square wave gives the highest mean speed at every swept frequency, for every amplitude
+    paper: Square wave forcing consistently outperforms other functions for speed maximization.
+    paper_value: every frequency of f ∈ [0.1, 5] Hz ("consistently")
     figure: Fig. 5
     check:
-      _target_: bioswim.analysis.claims.wins_at_fraction
+      _target_: bioswim.analysis.claims_sweeps.wins_at_fraction
       metric: mean_speed
       contender: {waveform: square}
       over: frequency_hz
       by: [amplitude_deg]
-      min_fraction: 0.9
+      min_fraction: 1.0
   - id: interior_best_frequency
-    text: Every waveform has a best frequency strictly inside the swept range, at every amplitude
+    text: The square wave has a best frequency strictly inside the swept range, at every amplitude
+    paper: The obtained results indicate that there is an optimal frequency and mode of actuation of a robotic fish
+    paper_value: an optimum inside f ∈ [0.1, 5] Hz (the text gives no number)
     figure: Fig. 5
     check:
-      _target_: bioswim.analysis.claims.interior_optimum
+      _target_: bioswim.analysis.claims_sweeps.interior_optimum
+      metric: mean_speed
+      over: frequency_hz
+      by: [amplitude_deg]
+      where: {waveform: square}
+  - id: every_waveform_has_a_best_frequency
+    kind: bioswim
+    text: Sine and triangle waves have a best frequency strictly inside the swept range too, at every amplitude
+    figure: Fig. 5
+    check:
+      _target_: bioswim.analysis.claims_sweeps.interior_optimum
       metric: mean_speed
       over: frequency_hz
       by: [waveform, amplitude_deg]
-  - id: best_frequency_reported
-    text: The best frequency of each waveform, per amplitude, is found by the sweep (table in the report)
+values:
+  - id: best_frequency
+    text: The best frequency (Hz) of each waveform, per amplitude
+    paper: there is an optimal frequency and mode of actuation
+    paper_value: plotted in Fig. 5, not given in the text
     figure: Fig. 5
-    check:
-      _target_: bioswim.analysis.claims.optimum_found
+    measure:
+      _target_: bioswim.analysis.values.best_of
       metric: mean_speed
       over: frequency_hz
       by: [waveform, amplitude_deg]

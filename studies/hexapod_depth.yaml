@@ -9,23 +9,34 @@ task: underwater_mission
 algo: pid_depth
 overrides:
   task.duration_s: 55.0  # the profile: 5 s at 0.1 m, dive and hold to 35 s, then surface
-seeds: [0]  # deterministic: one seed
+seeds: [0]
+deterministic: the model, the PID and the commands have no randomness, so every seed gives the same result
 profiles:
   smoke:
     description: the same mission (well under a second)
 claims:
   - id: hold_within_2_cm
-    text: During the hold the depth stays within ±0.02 m of 0.5 m (steady state)
+    text: In the hold's steady state the depth stays within ±0.02 m of 0.5 m
+    paper: The steady-state error during the holding phase was maintained within ±0.02 m
+    paper_value: ±0.02 m
     figure: Fig. 10
-    check: {_target_: bioswim.analysis.claims.all_at_most, metrics: [hold_error_m], threshold: 0.02}
-  - id: descent_speed
-    text: The mean descent speed is 0.04-0.08 m/s (paper ≈ 0.06 m/s)
-    figure: Fig. 10
-    check: {_target_: bioswim.analysis.claims.all_within, metric: descent_speed_m_s, low: 0.04, high: 0.08}
+    check: {_target_: bioswim.analysis.claims.every_run, metrics: [hold_error_m], op: "<=", threshold: 0.02}
   - id: no_overshoot_above_surface
+    kind: bioswim
     text: Surfacing never takes the robot above the surface (depth stays > 0)
     figure: Fig. 10
-    check: {_target_: bioswim.analysis.claims.all_within, metric: min_depth_after_surfacing_m, low: 1.0e-9, high: 10.0}
+    check:
+      _target_: bioswim.analysis.claims.every_run
+      metrics: [min_depth_after_surfacing_m]
+      op: ">"
+      threshold: 0.0
+values:
+  - id: descent_speed
+    text: Mean descent speed (m/s) from 10% to 90% of the dive (the heave thrust limit was fitted to the paper's value, so this is no claim)
+    paper: with an average velocity of approximately 0.06 m/s during diving
+    paper_value: 0.06 m/s
+    figure: Fig. 10
+    measure: {_target_: bioswim.analysis.values.mean_of, metric: descent_speed_m_s}
 figures:
   - file: depth.png
     caption: Depth against time with the commanded profile (Fig. 10)

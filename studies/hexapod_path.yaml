@@ -9,23 +9,36 @@ robot: hexapod_water
 task: underwater_mission
 algo: los_pid_path
 summary_rows: points
-seeds: [0]  # the model and controllers are deterministic: one seed
+seeds: [0]
+deterministic: the model, LOS guidance and the PIDs have no randomness, so every seed gives the same result
 profiles:
   smoke:
     description: the same mission (it takes well under a second)
 claims:
   - id: tracking_error_below_r
-    text: The tracking error at A, B and C is below the circle of acceptance R = 0.13 m
+    text: The tracking error at A, B and C is within the acceptance radius R = 0.13 m
+    paper: confirming the bionic robot’s ability to follow the path with a tracking error generally within the acceptance radius
+    paper_value: 0.030, 0.110 and 0.060 m at A, B, C; R = 0.13 m
     figure: Table 2
-    check: {_target_: bioswim.analysis.claims.all_at_most, metrics: [tracking_error_m], threshold: 0.13}
-  - id: heading_error_below_10_deg
-    text: The heading error at A, B and C is below 10°
-    figure: Table 2
-    check: {_target_: bioswim.analysis.claims.all_at_most, metrics: [heading_error_deg], threshold: 10.0}
+    check: {_target_: bioswim.analysis.claims.every_run, metrics: [tracking_error_m], op: "<=", threshold: 0.13}
   - id: path_finished
-    text: The path is followed to its last waypoint
+    kind: bioswim
+    text: The robot reaches the path's last waypoint
     figure: Fig. 9
     check: {_target_: bioswim.analysis.claims.all_true, metric: finished}
+values:
+  - id: tracking_error
+    text: The tracking error (m) at each of the paper's points
+    paper: "| A | (1.00, 0.13) m | 0.030 m | 4.2° |"
+    paper_value: A 0.030, B 0.110, C 0.060 m (the pool prototype)
+    figure: Table 2
+    measure: {_target_: bioswim.analysis.values.mean_of, metric: tracking_error_m, by: [point]}
+  - id: heading_error
+    text: The heading error ψ_LOS − ψ (deg) at each of the paper's points
+    paper: "| A | (1.00, 0.13) m | 0.030 m | 4.2° |"
+    paper_value: A 4.2°, B 3.4°, C 3.7° (the pool prototype)
+    figure: Table 2
+    measure: {_target_: bioswim.analysis.values.mean_of, metric: heading_error_deg, by: [point]}
 figures:
   - file: path.png
     caption: Desired and actual path in the horizontal plane, points A, B, C marked (Fig. 9)

@@ -14,7 +14,7 @@ algo: ppo_terrain
 summary_rows: cross_eval
 sweep:
   robot: [hexapod, hexapod_rugged_0_5h, hexapod_rugged_1h, hexapod_rugged_1_5h]
-seeds: [0]
+seeds: [0, 1, 2, 3, 4]  # 5 training seeds: a bootstrap interval over them
 profiles:
   smoke:
     description: 2 terrains, 1024 training steps, 50-step walks, one terrain seed
@@ -33,23 +33,28 @@ profiles:
       algo.total_steps: 2000000
       algo.eval_every_steps: 100000
 claims:
-  - id: best_on_own_or_harder
-    text: On each terrain the best policy is the one trained on it or on a more rugged one
+  - id: own_terrain_best
+    text: On each terrain the policy trained on it walks the furthest (the table's diagonal)
+    paper: clearly showing the specialization of each policy
+    paper_value: the diagonal 6.75, 6.36, 5.77, 5.13 m, each its row's best by 3.3-6.6%
     figure: Table 1
     check:
-      _target_: bioswim.analysis.claims.best_trained_at_least_as_hard
+      _target_: bioswim.analysis.claims_sweeps.best_on_own_condition
       value: distance_m
       trained: train_roughness_h
       evaluated: eval_roughness_h
   - id: downward_compatible
-    text: Every rugged-trained policy covers ≥ 70% of the flat-trained policy's distance on flat ground
+    text: On flat ground every rugged-trained policy covers ≥ 85% of the flat-trained policy's distance
+    paper: performed competently, though not optimally, on flatter ground
+    paper_value: on flat ground 0.96 (π_0.5H), 0.90 (π_1H), 0.93 (π_1.5H) × π_flat's 6.75 m
     figure: Table 1
+    tolerance: {value: 0.05, reason: "the table's smallest ratio on flat ground (0.90) less the ≈ 3-5% that the table's own diagonal margins resolve"}
     check:
-      _target_: bioswim.analysis.claims.downward_compatible
+      _target_: bioswim.analysis.claims_sweeps.downward_compatible
       value: distance_m
       trained: train_roughness_h
       evaluated: eval_roughness_h
-      fraction: 0.7
+      fraction: 0.85
 figures:
   - file: cross_eval.png
     caption: Mean distance (m) of each policy (columns, trained on roughness × H) on each terrain (rows)
@@ -69,8 +74,8 @@ tables:
     value: distance_m
     trained: train_roughness_h
     evaluated: eval_roughness_h
-    paper:
-      flat: [6.75, 6.48, 6.07, 6.26]
-      0.5H: [5.79, 6.36, 5.98, 5.61]
-      1H: [5.09, 5.16, 5.77, 5.39]
-      1.5H: [4.82, 4.96, 4.92, 5.13]
+    paper:  # the paper's table by terrain walked (× H), then by the policy's terrain (× H)
+      0.0: {0.0: 6.75, 0.5: 6.48, 1.0: 6.07, 1.5: 6.26}
+      0.5: {0.0: 5.79, 0.5: 6.36, 1.0: 5.98, 1.5: 5.61}
+      1.0: {0.0: 5.09, 0.5: 5.16, 1.0: 5.77, 1.5: 5.39}
+      1.5: {0.0: 4.82, 0.5: 4.96, 1.0: 4.92, 1.5: 5.13}

@@ -4,7 +4,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from bioswim.analysis.claims import optimum_moves_with
 from bioswim.cli import main
 from bioswim.control.waveform import Waveform, WaveformSweep
 from bioswim.records import write_series
@@ -28,10 +27,11 @@ sweep:
   task.amplitude_deg: [20, 40]
 claims:
   - id: square_fastest
+    kind: bioswim
     text: square fastest at every frequency
     figure: Fig. 5
     check:
-      _target_: bioswim.analysis.claims.wins_at_fraction
+      _target_: bioswim.analysis.claims_sweeps.wins_at_fraction
       metric: mean_speed
       contender: {waveform: square}
       over: frequency_hz
@@ -94,21 +94,6 @@ def test_a_study_with_summary_rows_has_one_row_per_point(tmp_path):
     assert summary["run"].nunique() == 2
     assert (folder / "figures" / "best_frequency.png").stat().st_size > 0
     assert "2 runs (2 ok)" in (folder / "report.md").read_text()
-
-
-def test_optimum_moves_with_a_parameter():
-    rows = [
-        {"status": "ok", "k": k, "waveform": w, "f": f, "v": -((f - best) ** 2)}
-        for k, best in [(1.0, 1.0), (2.0, 2.0), (4.0, 3.0)]
-        for w in ("square", "sine")
-        for f in (0.5, 1.0, 2.0, 3.0, 4.0)
-    ]
-    summary = pd.DataFrame(rows)
-    result = optimum_moves_with(summary, "v", "f", "k", where={"waveform": "square"})
-    assert result.ok
-    assert result.measured == {"k=1": 1.0, "k=2": 2.0, "k=4": 3.0}
-    flat = summary.assign(v=-((summary["f"] - 2.0) ** 2))
-    assert not optimum_moves_with(flat, "v", "f", "k").ok  # a best that stays put does not move
 
 
 def test_fundamental_recovers_amplitude_and_peak_phase():

@@ -14,8 +14,9 @@ def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, 
         assert (tmp_path / f"{name}-smoke" / "summary.csv").is_file()
         assert f"### `{name}`" in text
         assert all(f"| {claim.id}: " in text for claim in load_study(path).claims)
+    assert text.startswith("# Smoke run of the four papers' studies (checks that the pipeline runs;")
     first_table = text.split("\n\n")[2]
-    assert first_table.startswith("| paper | title | studies | claims held |")
+    assert first_table.startswith("| paper | title | studies | the paper's claims | bioswim's checks |")
     capsys.readouterr()
     records = {path: path.stat().st_mtime_ns for path in (tmp_path / "fish_speed-smoke").glob("runs/*/result.json")}
     assert main(["reproduce", "fish_speed", "profile=smoke", "--outputs", str(tmp_path)]) == 0  # resumes: all skipped

@@ -17,7 +17,24 @@ from bioswim.plan import plan_sweep
 from bioswim.study_spec import list_studies, load_study
 
 STUDIES = sorted(list_studies())
-REQUIRED_CLAIM_KEYS = {"id", "text", "figure", "expected", "measured", "ok"}
+REQUIRED_CLAIM_KEYS = {
+    "id",
+    "kind",
+    "text",
+    "figure",
+    "paper",
+    "paper_value",
+    "threshold",
+    "tolerance",
+    "statistic",
+    "interval",
+    "measured",
+    "n_runs_planned",
+    "n_runs_used",
+    "verdict",
+    "ok",
+    "expected",
+}
 
 
 def run_cli(*args: str) -> int:
@@ -50,15 +67,17 @@ def test_a_swept_groups_key_is_force_added_only_where_the_default_entry_lacks_it
     assert "++task.episode_steps=20" in beaver.overrides
 
 
-def test_seed_mean_at_least_per_group_of_the_selected_rows():
-    from bioswim.analysis.claims import seed_mean_at_least
+def test_mean_over_seeds_per_group_of_the_selected_rows():
+    from bioswim.analysis.claims import mean_over_seeds
 
-    rows = [("sim", 20, 0.2), ("sim", 20, 0.4), ("robot", 20, 0.9), ("robot", 20, 0.8), ("robot", 30, 0.95)]
+    rows = [("sim", 20, 0.2), ("sim", 20, 0.25), ("sim", 20, 0.3)]
+    rows += [("robot", 20, 0.9), ("robot", 20, 0.91), ("robot", 30, 0.95)]
     frame = pd.DataFrame([{"status": "ok", "protocol": p, "amplitude_deg": a, "ratio": r} for p, a, r in rows])
-    robot = seed_mean_at_least(frame, "ratio", 0.85, by=["amplitude_deg"], where={"protocol": "robot"})
-    assert robot.ok and robot.measured == {"amplitude_deg=20": pytest.approx(0.85), "amplitude_deg=30": 0.95}
+    robot = mean_over_seeds(frame, "ratio", ">=", 0.85, by=["amplitude_deg"], where={"protocol": "robot"})
+    assert robot.measured["amplitude_deg=20"]["estimate"] == pytest.approx(0.905)
+    assert robot.measured["amplitude_deg=30"]["verdict"] == "inconclusive"  # one run
     assert "(protocol=robot)" in robot.expected
-    assert not seed_mean_at_least(frame, "ratio", 0.85, by=["amplitude_deg"], where={"protocol": "sim"}).ok
+    assert mean_over_seeds(frame, "ratio", ">=", 0.85, where={"protocol": "sim"}).verdict == "fails"
 
 
 @pytest.mark.parametrize("study", STUDIES)
@@ -77,7 +96,8 @@ def test_every_study_runs_at_smoke_scale(study, tmp_path):
     assert {"seed", "status"} <= set(summary.columns)
     claims = json.loads((folder / "claims.json").read_text())
     assert [c["id"] for c in claims] == [c.id for c in spec.claims]
-    assert all(set(c) >= REQUIRED_CLAIM_KEYS and isinstance(c["ok"], bool) for c in claims)
+    assert all(set(c) >= REQUIRED_CLAIM_KEYS and c["ok"] == (c["verdict"] == "holds") for c in claims)
+    assert all(c["verdict"] in ("holds", "fails", "inconclusive") for c in claims)
     for figure in spec.figures:
         assert (folder / "figures" / figure.file).stat().st_size > 0
     report = (folder / "report.md").read_text()

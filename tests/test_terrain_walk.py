@@ -1,11 +1,9 @@
-"""The hexapod's terrain walk (seed 002): spec conformance, the reward, the cross-evaluation, the table claims."""
+"""The hexapod's terrain walk (seed 002): spec conformance, the reward, the cross-evaluation."""
 
 import numpy as np
-import pandas as pd
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from bioswim.analysis.claims import all_within, best_trained_at_least_as_hard, downward_compatible
 from bioswim.robots.hexapod import Hexapod
 from bioswim.tasks.terrain_walk import TerrainWalk, cross_evaluate
 
@@ -45,23 +43,3 @@ def test_cross_evaluation_walks_every_terrain_and_restores_the_trained_one():
     assert np.all(table["train_roughness_h"] == trained[0])
     assert set(summary) == {"distance_on_0h_m", "distance_on_1h_m"}
     assert (env.robot.terrain_roughness_h, env.robot.terrain_seed) == trained
-
-
-def cross_rows(table: dict[tuple[float, float], float]) -> pd.DataFrame:
-    rows = [{"status": "ok", "trained": t, "evaluated": e, "d": d} for (e, t), d in table.items()]
-    return pd.DataFrame(rows)
-
-
-def test_table_claims_on_a_hand_made_table():
-    paper_like = cross_rows({(0, 0): 6.75, (0, 1): 6.07, (1, 0): 5.09, (1, 1): 5.77})
-    assert best_trained_at_least_as_hard(paper_like, "d", "trained", "evaluated").ok
-    assert downward_compatible(paper_like, "d", "trained", "evaluated", fraction=0.7).ok
-    specialist = cross_rows({(0, 0): 6.0, (0, 1): 3.0, (1, 0): 5.5, (1, 1): 5.0})
-    assert not best_trained_at_least_as_hard(specialist, "d", "trained", "evaluated").ok  # flat policy best on 1H
-    assert not downward_compatible(specialist, "d", "trained", "evaluated", fraction=0.7).ok  # 3.0 < 0.7 × 6.0
-
-
-def test_all_within():
-    frame = pd.DataFrame({"status": ["ok", "ok"], "v": [0.05, 0.07]})
-    assert all_within(frame, "v", 0.04, 0.08).ok
-    assert not all_within(frame, "v", 0.06, 0.08).ok

@@ -1,23 +1,62 @@
-"""Claim checks: each decides one claim of a paper from a study's summary, with what it measured."""
+"""Claim checks over a study's runs: each computes its statistic per run, an interval over runs, and a verdict.
+
+Every check returns a `ClaimResult`: what it checks, its threshold, what it measured per group (estimate,
+95% interval, number of runs, method, verdict) and one verdict: holds, fails or inconclusive (the interval
+straddles the threshold, or one run of a study that is not deterministic). `deterministic=True` lets a single
+run decide (a study whose every seed gives the same result). Claims over a swept axis or a cross-evaluation
+table are in `claims_sweeps.py`.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from bioswim.analysis.tables import cross_table, group_label, ok_runs, optimum_table, seed_mean
+from bioswim.analysis.statistics import (
+    BOOTSTRAP_MIN_RUNS,
+    FAILS,
+    HOLDS,
+    INCONCLUSIVE,
+    Interval,
+    combine,
+    decide,
+    difference_interval,
+    mean_interval,
+    percentile_interval,
+    ratio_interval,
+    resample,
+)
+from bioswim.analysis.tables import group_label, ok_runs
+
+SYMBOLS = {">=": "≥", ">": ">", "<=": "≤", "<": "<"}
 
 
 @dataclass
 class ClaimResult:
-    """What a claim expects, what the runs gave, and whether that holds."""
+    """What a claim checks, its threshold, what the runs gave per group, and the verdict."""
 
     expected: str
     measured: Any
-    ok: bool
+    verdict: str
+    threshold: str = ""
+    statistic: str = ""
+    n_runs_used: int = 0
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        """True when the claim holds."""
+        return self.verdict == HOLDS
+
+
+def threshold_text(op: str, threshold) -> str:
+    """'≥ 0.9', '< 0.13' or 'within [0.04, 0.08]'."""
+    if op == "within":
+        return f"within [{threshold[0]:g}, {threshold[1]:g}]"
+    return f"{SYMBOLS[op]} {threshold:g}"
 
 
 def selection_text(where: dict[str, Any] | None) -> str:
@@ -34,183 +73,154 @@ def select_rows(summary: pd.DataFrame, where: dict[str, Any] | None) -> pd.DataF
     return summary
 
 
-def wins_at_fraction(
+def per_run(rows: pd.DataFrame, metric: str) -> pd.Series:
+    """The metric of each finished run (the mean of its rows where a run has several), indexed by run."""
+    rows = ok_runs(rows)
+    if metric not in rows:
+        raise KeyError(metric)
+    values = pd.to_numeric(rows[metric], errors="coerce")
+    keys = rows.get("run", rows.index)
+    return values.groupby(keys, sort=True).mean().dropna()
+
+
+def groups_of(rows: pd.DataFrame, by: list[str]):
+    """(label, rows) per group of `by` ('all runs' when there are none)."""
+    if not by:
+        return [("all runs", rows)]
+    return [(group_label(list(by), values), group) for values, group in rows.groupby(list(by), sort=True)]
+
+
+def judged(
+    expected: str,
+    statistic: str,
+    op: str,
+    threshold,
+    intervals: dict[str, Interval | str | None],
+    deterministic: bool,
+    n_runs_used: int,
+) -> ClaimResult:
+    """A claim's result from one interval per group: None is a ratio without a reference (fails), text a gap."""
+    measured, verdicts = {}, []
+    for label, interval in intervals.items():
+        if isinstance(interval, Interval):
+            verdict = decide(interval, op, threshold, exact=deterministic)
+            measured[label] = {**interval.as_dict(), "verdict": verdict}
+        elif interval is None:
+            verdict = FAILS
+            measured[label] = {"verdict": verdict, "note": "the reference is not positive: no ratio"}
+        else:
+            verdict = INCONCLUSIVE
+            measured[label] = {"verdict": verdict, "note": interval}
+        verdicts.append(verdict)
+    if not intervals:
+        measured = "no finished runs"
+    text = threshold_text(op, threshold)
+    return ClaimResult(f"{expected} {text}", measured, combine(verdicts), text, statistic, n_runs_used)
+
+
+def run_means(summary: pd.DataFrame, metric: str, by, where, statistic) -> tuple[dict, int]:
+    """Per group of `by` (of the rows of `where`): the interval of a per-run statistic of the metric; runs used."""
+    intervals, used = {}, 0
+    for label, group in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+        values = per_run(group, metric)
+        used += len(values)
+        intervals[label] = mean_interval(statistic(values)) if len(values) else "no finished runs"
+    return intervals, used
+
+
+def mean_over_seeds(
     summary: pd.DataFrame,
     metric: str,
-    contender: dict[str, Any],
-    over: str,
-    by: list[str],
-    min_fraction: float,
+    op: str,
+    threshold: float,
+    by: list[str] = (),
     where: dict[str, Any] | None = None,
+    deterministic: bool = False,
 ) -> ClaimResult:
-    """The contender has the highest metric at ≥ min_fraction of the values of `over`, in every group of `by`.
+    """The metric's mean over runs (IQM from 10), per group of `by`, compared with a threshold."""
+    intervals, used = run_means(summary, metric, by, where, lambda values: values)
+    expected = f"mean {metric} over runs{selection_text(where)}"
+    return judged(expected, f"mean of {metric} over runs", op, threshold, intervals, deterministic, used)
 
-    `where` first keeps only the rows with the given values (e.g. one robot of a sweep over robots).
+
+def near_over_seeds(
+    summary: pd.DataFrame,
+    metric: str,
+    target: float,
+    tolerance: float,
+    by: list[str] = (),
+    where: dict[str, Any] | None = None,
+    deterministic: bool = False,
+) -> ClaimResult:
+    """Each run's distance |metric − target|, averaged over runs, is within tolerance.
+
+    Judged per run, not on the mean of the metric, so that runs far on either side cannot cancel.
     """
-    ((key, value),) = contender.items()
-    expected = f"{key}={value} highest {metric} at ≥ {min_fraction:.0%} of {over} values, per {', '.join(by)}"
-    expected += selection_text(where)
-    summary = select_rows(summary, where)
-    means = seed_mean(summary, metric, [*by, over, key])
-    if means.empty:
-        return ClaimResult(expected, "no finished runs", False)
-    fractions = {}
-    for group_values, group in means.groupby(by, sort=True):
-        wins = [
-            bool(at[metric][at[key] == value].max() >= at[metric].max())
-            for _, at in group.groupby(over)
-            if (at[key] == value).any() and len(at) > 1
-        ]
-        fractions[group_label(by, group_values)] = round(float(np.mean(wins)), 4) if wins else None
-    ok = all(f is not None and f >= min_fraction for f in fractions.values())
-    return ClaimResult(expected, fractions, ok)
+    intervals, used = run_means(summary, metric, by, where, lambda values: (values - target).abs())
+    expected = f"mean |{metric} − {target:g}| over runs{selection_text(where)}"
+    return judged(expected, f"mean of |{metric} − {target:g}|", "<=", tolerance, intervals, deterministic, used)
 
 
-def interior_optimum(
-    summary: pd.DataFrame, metric: str, over: str, by: list[str], where: dict[str, Any] | None = None
+def passes(values: pd.Series, op: str, threshold) -> pd.Series:
+    """Which values meet the threshold."""
+    if op == "within":
+        return values.between(*threshold)
+    return {">=": values.ge, ">": values.gt, "<=": values.le, "<": values.lt}[op](threshold)
+
+
+def every_run(
+    summary: pd.DataFrame, metrics: list[str], op: str, threshold, where: dict[str, Any] | None = None
 ) -> ClaimResult:
-    """In every group of `by`, the best value of `over` lies strictly inside the swept range (rows of `where`)."""
-    expected = f"best {over} strictly inside the swept range, per {', '.join(by)}"
-    expected += selection_text(where)
-    means = seed_mean(select_rows(summary, where), metric, [*by, over])
-    if means.empty:
-        return ClaimResult(expected, "no finished runs", False)
-    measured = {}
-    for group_values, group in means.groupby(by, sort=True):
-        best = float(group.loc[group[metric].idxmax(), over])
-        inside = bool(group[over].min() < best < group[over].max())
-        measured[group_label(by, group_values)] = {f"best_{over}": best, "interior": inside}
-    return ClaimResult(expected, measured, all(m["interior"] for m in measured.values()))
+    """Every listed metric meets the threshold in every planned run; measured is each one's worst run.
 
-
-def optimum_moves_with(
-    summary: pd.DataFrame, metric: str, over: str, along: str, where: dict[str, Any] | None = None
-) -> ClaimResult:
-    """The best value of `over` rises with `along` (`where` selects rows first, e.g. one waveform).
-
-    Rising: the best never falls from one value of `along` to the next, and it ends above where it began.
+    One run that does not is a counterexample (fails); when all finished runs do but some planned runs did
+    not finish, the claim is inconclusive.
     """
-    expected = f"best {over} rises with {along}" + selection_text(where)
-    table = optimum_table(select_rows(summary, where), metric, over, [along])
-    if len(table) < 2:
-        return ClaimResult(expected, "fewer than two finished values of " + along, False)
-    best = table[f"best_{over}"].to_numpy(dtype=float)
-    measured = {group_label([along], value): float(b) for value, b in zip(table[along], best, strict=True)}
-    ok = bool(np.all(np.diff(best) >= 0) and best[-1] > best[0])
-    return ClaimResult(expected, measured, ok)
-
-
-def optimum_found(summary: pd.DataFrame, metric: str, over: str, by: list[str]) -> ClaimResult:
-    """Every group of `by` has finished runs at ≥ 3 values of `over`, so that its best value is found."""
-    expected = f"a best {over} for every {', '.join(by)}, from ≥ 3 swept values each"
-    means = seed_mean(summary, metric, [*by, over])
-    if means.empty:
-        return ClaimResult(expected, "no finished runs", False)
-    counts = means.groupby(by)[over].nunique()
-    table = optimum_table(summary, metric, over, by)
-    measured = {group_label(by, tuple(r[k] for k in by)): float(r[f"best_{over}"]) for _, r in table.iterrows()}
-    expected_groups = summary.groupby(by).ngroups
-    ok = bool((counts >= 3).all()) and len(counts) == expected_groups
-    return ClaimResult(expected, measured, ok)
-
-
-def seed_mean_at_least(
-    summary: pd.DataFrame, metric: str, threshold: float, by: list[str] = (), where: dict[str, Any] | None = None
-) -> ClaimResult:
-    """The metric's mean over seeds is at least threshold, in every group of `by` (of the rows of `where`)."""
-    expected = f"mean {metric} over seeds ≥ {threshold:g}" + (f", per {', '.join(by)}" if by else "")
-    expected += selection_text(where)
-    means = _group_means(select_rows(summary, where), metric, list(by))
-    if not means:
-        return ClaimResult(expected, "no finished runs", False)
-    return ClaimResult(expected, means, all(v >= threshold for v in means.values()))
-
-
-def seed_mean_near_one(summary: pd.DataFrame, metric: str, tolerance: float, by: list[str] = ()) -> ClaimResult:
-    """The ratio's mean over seeds is within tolerance of 1, in every group of `by`."""
-    expected = f"mean {metric} over seeds within {tolerance:.0%} of 1" + (f", per {', '.join(by)}" if by else "")
-    means = _group_means(summary, metric, list(by))
-    if not means:
-        return ClaimResult(expected, "no finished runs", False)
-    return ClaimResult(expected, means, all(abs(v - 1.0) <= tolerance for v in means.values()))
-
-
-def _group_means(summary: pd.DataFrame, metric: str, by: list[str]) -> dict[str, float]:
-    """Mean of the metric over the finished runs of each group ('all seeds' when there are no groups)."""
-    runs = ok_runs(summary)
-    if runs.empty or metric not in runs:
-        return {}
-    if not by:
-        return {"all seeds": round(float(runs[metric].mean()), 4)}
-    return {group_label(by, k): round(float(v), 4) for k, v in runs.groupby(by, sort=True)[metric].mean().items()}
-
-
-def all_at_most(summary: pd.DataFrame, metrics: list[str], threshold: float) -> ClaimResult:
-    """Every listed metric is at most threshold in every finished run; measured is each one's worst run."""
-    expected = f"{', '.join(metrics)} ≤ {threshold:g} in every run"
-    runs = ok_runs(summary)
-    if runs.empty or any(m not in runs for m in metrics):
-        return ClaimResult(expected, "no finished runs", False)
-    worst = {m: round(float(runs[m].max()), 5) for m in metrics}
-    return ClaimResult(expected, worst, all(v <= threshold for v in worst.values()))
-
-
-def all_at_least(summary: pd.DataFrame, metrics: list[str], threshold: float) -> ClaimResult:
-    """Every listed metric is at least threshold in every finished run; measured is each one's worst run."""
-    expected = f"{', '.join(metrics)} ≥ {threshold:g} in every run"
-    runs = ok_runs(summary)
-    if runs.empty or any(m not in runs for m in metrics):
-        return ClaimResult(expected, "no finished runs", False)
-    values = {m: pd.to_numeric(runs[m], errors="coerce") for m in metrics}
-    undefined = {m: int(v.isna().sum()) for m, v in values.items() if v.isna().any()}
-    if undefined:
-        return ClaimResult(expected, {f"{m} undefined in runs": n for m, n in undefined.items()}, False)
-    worst = {m: round(float(v.min()), 5) for m, v in values.items()}
-    return ClaimResult(expected, worst, all(v >= threshold for v in worst.values()))
+    rows = select_rows(summary, where)
+    runs = ok_runs(rows)
+    planned = rows["run"].nunique() if "run" in rows else len(rows)
+    text = threshold_text(op, threshold)
+    expected = f"{', '.join(metrics)} {text} in every run{selection_text(where)}"
+    measured, verdicts = {}, []
+    for metric in metrics:
+        if metric not in runs:
+            raise KeyError(metric)
+        values = pd.to_numeric(runs[metric], errors="coerce")  # every row: a run's points each count
+        passing = passes(values, op, threshold)
+        worst = {"min": float(values.min()), "max": float(values.max())} if len(values) else None
+        failing = int(runs.loc[~passing, "run"].nunique()) if "run" in runs else int((~passing).sum())
+        measured[metric] = {"range over runs": worst, "runs passing": f"{planned - failing} of {planned}"}
+        complete = (runs["run"].nunique() if "run" in runs else len(runs)) == planned and planned > 0
+        verdicts.append(FAILS if not passing.all() else HOLDS if complete else INCONCLUSIVE)
+    used = runs["run"].nunique() if "run" in runs else len(runs)
+    return ClaimResult(expected, measured, combine(verdicts), text, "every run (worst run)", int(used))
 
 
 def all_true(
     summary: pd.DataFrame, metric: str, by: list[str] = (), where: dict[str, Any] | None = None
 ) -> ClaimResult:
-    """A yes/no metric is true in every finished run (of `where`); measured is how many, per group of `by`."""
-    expected = f"{metric} in every run" + (
-        " (" + ", ".join(f"{k}={v}" for k, v in where.items()) + ")" if where else ""
-    )
-    runs = select_rows(ok_runs(summary), where)
-    if runs.empty or metric not in runs:
-        return ClaimResult(expected, "no finished runs", False)
-    flags = runs[metric].astype(str).str.lower() == "true"
-    groups = runs.groupby(list(by), sort=True) if by else [((), runs)]
-    measured = {}
-    for values, rows in groups:
-        label = group_label(list(by), values) if by else "all runs"
-        measured[label] = f"{int(flags[rows.index].sum())} of {len(rows)}"
-    return ClaimResult(expected, measured, bool(flags.all()))
+    """A yes/no metric is true in every planned run (of `where`); measured is how many, per group of `by`."""
+    rows = select_rows(summary, where)
+    measured, verdicts, used = {}, [], 0
+    for label, group in groups_of(rows, list(by)):
+        planned = group["run"].nunique() if "run" in group else len(group)
+        runs = ok_runs(group)
+        if metric not in runs:
+            raise KeyError(metric)
+        row_flags = runs[metric].astype(str).str.lower() == "true"
+        flags = row_flags.groupby(runs["run"]).all() if "run" in runs else row_flags  # a run's every row
+        true = int(flags.sum())
+        used += len(flags)
+        verdict = FAILS if true < len(flags) else HOLDS if len(flags) == planned and planned else INCONCLUSIVE
+        measured[label] = {"true": f"{true} of {planned}", "verdict": verdict}
+        verdicts.append(verdict)
+    expected = f"{metric} in every run{selection_text(where)}"
+    return ClaimResult(expected, measured, combine(verdicts), "true in every run", "count of runs", used)
 
 
-def smallest_relative_spread(summary: pd.DataFrame, parameters: list[str], target: str, by: list[str]) -> ClaimResult:
-    """Across the repeats of each group, `target` has the smallest relative spread (std/|mean|) of the parameters."""
-    expected = f"{target} has the smallest spread across repeats (std/|mean|) of {len(parameters)} parameters"
-    runs = ok_runs(summary)
-    if runs.empty or any(p not in runs for p in parameters):
-        return ClaimResult(expected, "no finished runs", False)
-    measured, ok = {}, True
-    for values, rows in runs.groupby(by, sort=True):
-        if len(rows) < 2:
-            return ClaimResult(expected, f"fewer than two repeats in {group_label(by, values)}", False)
-        spread = {p: float(rows[p].std(ddof=1) / abs(rows[p].mean())) for p in parameters}
-        smallest = min(spread, key=spread.get)
-        measured[group_label(by, values)] = {"smallest": smallest, target: round(spread[target], 4)}
-        ok = ok and smallest == target
-    return ClaimResult(expected, measured, ok)
-
-
-def reported_beside_paper(summary: pd.DataFrame, metric: str, by: list[str], paper: dict[str, float]) -> ClaimResult:
-    """The metric's mean over repeats, per group, beside the paper's value; holds when every group has one."""
-    expected = "measured for " + ", ".join(f"{k} (paper: {v:g})" for k, v in paper.items())
-    means = _group_means(summary, metric, by)
-    measured = {label: {"measured": means.get(label), "paper": value} for label, value in paper.items()}
-    return ClaimResult(expected, measured, all(means.get(label) is not None for label in paper))
+def paired_or_not(top: pd.Series, bottom: pd.Series) -> bool:
+    """True when both sides come from the same runs (a run's own baseline): compare them run by run."""
+    return len(top) > 0 and set(top.index) == set(bottom.index)
 
 
 def ratio_between(
@@ -218,30 +228,31 @@ def ratio_between(
     metric: str,
     numerator: dict[str, Any],
     denominator: dict[str, Any],
+    op: str,
+    threshold: float,
     by: list[str] = (),
-    at_most: float | None = None,
-    at_least: float | None = None,
+    deterministic: bool = False,
 ) -> ClaimResult:
-    """The seed-mean metric of the `numerator` rows over that of the `denominator` rows, in every group of `by`.
+    """The metric of the `numerator` rows over that of the `denominator` rows, per group of `by`.
 
-    Holds when every group's ratio is at most `at_most` and at least `at_least` (whichever are given).
+    Rows of the same runs (a learned controller against its run's own baseline) give one ratio per run; rows
+    of different runs a ratio of means. A reference that is not positive makes the ratio meaningless: fails.
     """
-    bounds = [f"≤ {at_most:g}" if at_most is not None else "", f"≥ {at_least:g}" if at_least is not None else ""]
-    top, bottom = (", ".join(f"{k}={v}" for k, v in side.items()) for side in (numerator, denominator))
-    expected = f"{metric} of {top} / {bottom} {' and '.join(b for b in bounds if b)}"
-    expected += f", per {', '.join(by)}" if by else ""
-    measured, ok = {}, True
-    groups = ok_runs(summary).groupby(list(by), sort=True) if by else [((), ok_runs(summary))]
-    for values, rows in groups:
-        label = group_label(list(by), values) if by else "all"
-        top_rows, bottom_rows = select_rows(rows, numerator), select_rows(rows, denominator)
-        if top_rows.empty or bottom_rows.empty:
-            measured[label], ok = "no finished runs", False
+    intervals, used = {}, 0
+    for label, rows in groups_of(ok_runs(summary), list(by)):
+        top, bottom = per_run(select_rows(rows, numerator), metric), per_run(select_rows(rows, denominator), metric)
+        if top.empty or bottom.empty:
+            intervals[label] = "no finished runs"
             continue
-        ratio = float(top_rows[metric].mean() / bottom_rows[metric].mean())
-        measured[label] = round(ratio, 4)
-        ok = ok and (at_most is None or ratio <= at_most) and (at_least is None or ratio >= at_least)
-    return ClaimResult(expected, measured, ok and bool(measured))
+        used += len(set(top.index) | set(bottom.index))
+        if paired_or_not(top, bottom):
+            reference = bottom[top.index]
+            intervals[label] = mean_interval(top / reference) if (reference > 0).all() else None
+        else:
+            intervals[label] = ratio_interval(top.to_numpy(), bottom.to_numpy())
+    names = [", ".join(f"{k}={v}" for k, v in side.items()) for side in (numerator, denominator)]
+    expected = f"{metric} of {names[0]} / {names[1]}"
+    return judged(expected, f"ratio of {metric}", op, threshold, intervals, deterministic, used)
 
 
 def greater_than(
@@ -250,53 +261,65 @@ def greater_than(
     larger: dict[str, Any],
     smaller: dict[str, Any],
     where: dict[str, Any] | None = None,
+    by: list[str] = (),
     or_equal: bool = False,
+    deterministic: bool = False,
 ) -> ClaimResult:
-    """The seed-mean metric of the `larger` rows exceeds (or equals, with or_equal) that of the `smaller` rows."""
-    rows = select_rows(ok_runs(summary), where)
+    """The metric of the `larger` rows exceeds (or equals, with or_equal) that of the `smaller` rows.
+
+    Judged on the difference: run by run where both come from the same runs, else as a difference of means.
+    A tie never passes a strict "more than".
+    """
+    intervals, used = {}, 0
+    for label, rows in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+        high, low = per_run(select_rows(rows, larger), metric), per_run(select_rows(rows, smaller), metric)
+        if high.empty or low.empty:
+            intervals[label] = "no finished runs"
+            continue
+        used += len(set(high.index) | set(low.index))
+        paired = paired_or_not(high, low)
+        intervals[label] = mean_interval(high - low[high.index]) if paired else difference_interval(high, low)
     names = [", ".join(f"{k}={v}" for k, v in side.items()) for side in (larger, smaller)]
-    expected = f"{metric}: {names[0]} {'≥' if or_equal else '>'} {names[1]}"
-    high, low = select_rows(rows, larger), select_rows(rows, smaller)
-    if high.empty or low.empty:
-        return ClaimResult(expected, "no finished runs", False)
-    a, b = float(high[metric].mean()), float(low[metric].mean())
-    return ClaimResult(expected, {names[0]: round(a, 4), names[1]: round(b, 4)}, a >= b if or_equal else a > b)
+    expected = f"{metric}: {names[0]} − {names[1]}{selection_text(where)}"
+    op = ">=" if or_equal else ">"
+    return judged(expected, f"difference of {metric}", op, 0.0, intervals, deterministic, used)
 
 
-def best_trained_at_least_as_hard(summary: pd.DataFrame, value: str, trained: str, evaluated: str) -> ClaimResult:
-    """On each evaluation condition, the best policy was trained on it or on a harder one (a larger value)."""
-    expected = f"on each {evaluated}, the highest {value} comes from a policy with {trained} ≥ it"
-    table = cross_table(summary, value, trained, evaluated)
-    if table.empty:
-        return ClaimResult(expected, "no finished runs", False)
-    measured = {f"{evaluated}={e:g}": f"best {trained}={table.loc[e].idxmax():g}" for e in table.index}
-    ok = all(table.loc[e].idxmax() >= e for e in table.index)
-    return ClaimResult(expected, measured, ok)
+def relative_spreads(rows: pd.DataFrame, parameters: list[str]) -> dict[str, float]:
+    """Each parameter's spread across runs relative to its size (std / |mean|)."""
+    return {p: float(rows[p].std(ddof=1) / abs(rows[p].mean())) for p in parameters}
 
 
-def downward_compatible(
-    summary: pd.DataFrame, value: str, trained: str, evaluated: str, fraction: float, easiest: float = 0.0
-) -> ClaimResult:
-    """Every policy trained on a harder condition reaches ≥ fraction of the easiest-trained one's value there."""
-    expected = (
-        f"on {evaluated}={easiest:g}, every {trained} > {easiest:g} reaches ≥ {fraction:.0%} of {trained}={easiest:g}"
-    )
-    table = cross_table(summary, value, trained, evaluated)
-    if table.empty or easiest not in table.index or easiest not in table.columns:
-        return ClaimResult(expected, "no finished runs on the easiest condition", False)
-    reference = float(table.loc[easiest, easiest])
-    ratios = {
-        f"{trained}={t:g}": round(float(table.loc[easiest, t]) / reference, 4) for t in table.columns if t > easiest
-    }
-    return ClaimResult(expected, ratios, bool(ratios) and all(r >= fraction for r in ratios.values()))
+def spread_margin(values: np.ndarray, target: int) -> np.ndarray:
+    """Per resample (rows of values: runs × parameters), the smallest other relative spread minus the target's."""
+    spread = values.std(axis=-2, ddof=1) / np.abs(values.mean(axis=-2))
+    others = np.delete(spread, target, axis=-1)
+    return others.min(axis=-1) - spread[..., target]
 
 
-def all_within(summary: pd.DataFrame, metric: str, low: float, high: float) -> ClaimResult:
-    """The metric lies in [low, high] in every finished run; measured is its range over the runs."""
-    expected = f"{low:g} ≤ {metric} ≤ {high:g} in every run"
+def smallest_relative_spread(summary: pd.DataFrame, parameters: list[str], target: str, by: list[str]) -> ClaimResult:
+    """Across the repeats of each group, `target` has the smallest relative spread (std/|mean|) of the parameters.
+
+    Judged on the margin (the next-smallest spread minus the target's) with a bootstrap over repeats; a spread
+    needs at least 5 repeats for an interval, so fewer are inconclusive.
+    """
     runs = ok_runs(summary)
-    if runs.empty or metric not in runs:
-        return ClaimResult(expected, "no finished runs", False)
-    values = pd.to_numeric(runs[metric], errors="coerce")
-    measured = {"min": round(float(values.min()), 5), "max": round(float(values.max()), 5)}
-    return ClaimResult(expected, measured, bool(values.notna().all() and values.between(low, high).all()))
+    if any(p not in runs for p in parameters):
+        raise KeyError(next(p for p in parameters if p not in runs))
+    measured, verdicts, index = {}, [], parameters.index(target)
+    for label, rows in groups_of(runs, list(by)):
+        values = rows[parameters].to_numpy(dtype=float)
+        spreads = relative_spreads(rows, parameters) if len(rows) > 1 else {}
+        smallest = min(spreads, key=spreads.get) if spreads else None
+        entry = {"smallest": smallest, target: round(spreads.get(target, float("nan")), 4), "n": len(rows)}
+        if len(rows) < BOOTSTRAP_MIN_RUNS:
+            entry.update(verdict=INCONCLUSIVE, note=f"{len(rows)} repeats: a spread needs ≥ {BOOTSTRAP_MIN_RUNS}")
+        else:
+            margins = spread_margin(resample(values, 0), index)
+            low, high = percentile_interval(margins)
+            entry.update(margin=round(float(spread_margin(values, index)), 4), interval=[round(low, 4), round(high, 4)])
+            entry["verdict"] = HOLDS if low > 0 else FAILS if high <= 0 else INCONCLUSIVE
+        measured[label] = entry
+        verdicts.append(entry["verdict"])
+    expected = f"{target} has the smallest spread across repeats (std/|mean|) of {len(parameters)} parameters"
+    return ClaimResult(expected, measured, combine(verdicts), "margin > 0", "spread margin (bootstrap)", len(runs))

@@ -6,6 +6,8 @@ NAME.csv as a DataFrame.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
 
 import matplotlib
@@ -17,6 +19,8 @@ import pandas as pd
 
 from bioswim.analysis.statistics import bootstrap_ci
 from bioswim.analysis.tables import cross_table, group_label, ok_runs, optimum_table, seed_mean
+
+CORNER_MARK: ContextVar[str | None] = ContextVar("corner_mark", default=None)  # set by figure_mark
 
 
 def metric_vs_sweep(
@@ -83,9 +87,21 @@ def placeholder_figure(path: Path, message: str) -> None:
     save(fig, path)
 
 
+@contextmanager
+def figure_mark(text: str | None):
+    """Within this block every saved figure carries `text` in its lower right corner (a profile's name)."""
+    token = CORNER_MARK.set(text)
+    try:
+        yield
+    finally:
+        CORNER_MARK.reset(token)
+
+
 def save(fig, path: Path) -> None:
-    """Write a figure to a PNG file and free it."""
+    """Write a figure to a PNG file (with the corner mark, if one is set) and free it."""
     fig.tight_layout()
+    if CORNER_MARK.get():
+        fig.text(0.995, 0.005, CORNER_MARK.get(), ha="right", va="bottom", fontsize=8, color="firebrick", alpha=0.8)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -1,11 +1,47 @@
-"""Statistics across seeds: the mean and its 95% bootstrap confidence interval."""
+"""Statistics across seeds: a statistic's estimate and its 95% interval, and the verdict it supports.
+
+The unit of replication is a run (one seed of one configuration). Intervals follow one rule everywhere:
+a percentile bootstrap over runs where there are at least 5, a t-interval (Welch's for a difference, the
+delta method for a ratio) where there are 2 to 4, and none for a single run. The estimate is the mean, or the
+interquartile mean (IQM, the mean of the middle half) where there are at least 10 runs.
+"""
 
 from __future__ import annotations
 
-import numpy as np
+import math
+from dataclasses import dataclass
 
-RESAMPLES = 2000  # bootstrap resamples of the seeds
-CONFIDENCE = 0.95
+import numpy as np
+from scipy import stats
+
+RESAMPLES = 2000  # bootstrap resamples of the runs
+CONFIDENCE = 0.95  # every interval is a 95% interval
+BOOTSTRAP_MIN_RUNS = 5  # fewer runs than this get a t-interval (a bootstrap of 2-4 values has too few resamples)
+IQM_MIN_RUNS = 10  # from this many runs the estimate is the IQM, robust to one outlying seed
+HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
+OPERATORS = (">=", ">", "<=", "<", "within")
+
+
+@dataclass(frozen=True)
+class Interval:
+    """An estimate over runs with its 95% interval: how many runs, and how the interval was made."""
+
+    estimate: float
+    low: float
+    high: float
+    n: int
+    method: str  # "bootstrap", "t", or "one run" (no interval)
+    statistic: str = "mean"  # "mean", "IQM", "difference of means" or "ratio of means"
+
+    def as_dict(self) -> dict:
+        """The interval as claims.json holds it."""
+        return {
+            "estimate": round(self.estimate, 6),
+            "interval": [round(self.low, 6), round(self.high, 6)],
+            "n": self.n,
+            "method": self.method,
+            "statistic": self.statistic,
+        }
 
 
 def bootstrap_ci(values, confidence: float = CONFIDENCE, resamples: int = RESAMPLES, seed: int = 0):
@@ -22,3 +58,127 @@ def bootstrap_ci(values, confidence: float = CONFIDENCE, resamples: int = RESAMP
     means = data[..., picks].mean(axis=-1)  # (..., resamples)
     tail = 100.0 * (1.0 - confidence) / 2.0
     return np.percentile(means, tail, axis=-1), np.percentile(means, 100.0 - tail, axis=-1)
+
+
+def iqm(values: np.ndarray, axis: int = -1) -> np.ndarray:
+    """The interquartile mean: the mean of the middle 50% of the values."""
+    return stats.trim_mean(values, 0.25, axis=axis)
+
+
+def percentile_interval(resampled: np.ndarray) -> tuple[float, float]:
+    """The central 95% of a statistic's bootstrap distribution."""
+    tail = 100.0 * (1.0 - CONFIDENCE) / 2.0  # quantiles of the sample itself, so that an infinite one stays so
+    low = np.percentile(resampled, tail, method="inverted_cdf")
+    return float(low), float(np.percentile(resampled, 100.0 - tail, method="inverted_cdf"))
+
+
+def resample(values: np.ndarray, seed: int) -> np.ndarray:
+    """RESAMPLES bootstrap samples of the values, (RESAMPLES, n), seeded so that reports are reproducible."""
+    picks = np.random.default_rng(seed).integers(0, len(values), size=(RESAMPLES, len(values)))
+    return values[picks]
+
+
+def t_quantile(dof: float) -> float:
+    """The two-sided 95% quantile of Student's t with dof degrees of freedom."""
+    return float(stats.t.ppf(0.5 + CONFIDENCE / 2.0, dof))
+
+
+def mean_interval(values) -> Interval:
+    """The mean (IQM from 10 runs) of per-run values, with its 95% interval."""
+    data = np.asarray(values, dtype=float)
+    n = len(data)
+    if n == 0:
+        raise ValueError("no values")
+    if n >= IQM_MIN_RUNS:
+        low, high = percentile_interval(iqm(resample(data, 0)))
+        return Interval(float(iqm(data)), low, high, n, "bootstrap", "IQM")
+    mean = float(data.mean())
+    if n >= BOOTSTRAP_MIN_RUNS:
+        low, high = percentile_interval(resample(data, 0).mean(axis=1))
+        return Interval(mean, low, high, n, "bootstrap")
+    if n == 1:
+        return Interval(mean, mean, mean, 1, "one run")
+    half = t_quantile(n - 1) * float(data.std(ddof=1)) / math.sqrt(n)
+    return Interval(mean, mean - half, mean + half, n, "t")
+
+
+def welch(a: np.ndarray, b: np.ndarray, scale_a: float = 1.0, scale_b: float = 1.0) -> tuple[float, float]:
+    """Standard error and Welch–Satterthwaite degrees of freedom of scale_a·mean(a) − scale_b·mean(b)."""
+    va, vb = (scale_a**2) * a.var(ddof=1) / len(a), (scale_b**2) * b.var(ddof=1) / len(b)
+    se = math.sqrt(va + vb)
+    if se == 0.0:
+        return 0.0, 1.0
+    dof = (va + vb) ** 2 / (va**2 / (len(a) - 1) + vb**2 / (len(b) - 1))
+    return se, dof
+
+
+def difference_interval(a, b) -> Interval:
+    """mean(a) − mean(b) of two independent sets of runs, with its 95% interval (bootstrap or Welch's t)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    estimate = float(a.mean() - b.mean())
+    n = min(len(a), len(b))
+    if n >= BOOTSTRAP_MIN_RUNS:
+        low, high = percentile_interval(resample(a, 0).mean(axis=1) - resample(b, 1).mean(axis=1))
+        return Interval(estimate, low, high, n, "bootstrap", "difference of means")
+    if n < 2:
+        return Interval(estimate, estimate, estimate, n, "one run", "difference of means")
+    se, dof = welch(a, b)
+    half = t_quantile(dof) * se
+    return Interval(estimate, estimate - half, estimate + half, n, "t", "difference of means")
+
+
+def ratio_interval(a, b) -> Interval | None:
+    """mean(a) / mean(b) of two independent sets of runs with its 95% interval; None when mean(b) ≤ 0.
+
+    A ratio to a reference that is not positive says nothing about "a fraction of the reference".
+    For 2-4 runs the interval is the delta method's, with Welch's degrees of freedom.
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if not b.mean() > 0.0:
+        return None
+    estimate = float(a.mean() / b.mean())
+    n = min(len(a), len(b))
+    if n >= BOOTSTRAP_MIN_RUNS:
+        top, bottom = resample(a, 0).mean(axis=1), resample(b, 1).mean(axis=1)
+        ratios = np.where(bottom > 0.0, top / np.where(bottom > 0.0, bottom, 1.0), -np.inf)  # no reference: no ratio
+        low, high = percentile_interval(ratios)
+        return Interval(estimate, low, high, n, "bootstrap", "ratio of means")
+    if n < 2:
+        return Interval(estimate, estimate, estimate, n, "one run", "ratio of means")
+    se, dof = welch(a, b, 1.0 / b.mean(), a.mean() / b.mean() ** 2)
+    half = t_quantile(dof) * se
+    return Interval(estimate, estimate - half, estimate + half, n, "t", "ratio of means")
+
+
+def decide(interval: Interval, op: str, threshold, exact: bool = False) -> str:
+    """holds, fails or inconclusive: the interval against the threshold (inconclusive when it straddles).
+
+    A single run decides only where the study is exact (deterministic: every seed gives the same result);
+    otherwise one run is inconclusive. For `within`, threshold is (low, high).
+    """
+    if interval.method == "one run" and not exact:
+        return INCONCLUSIVE
+    low, high = interval.low, interval.high
+    if op == "within":
+        lower, upper = threshold
+        if lower <= low and high <= upper:
+            return HOLDS
+        return FAILS if high < lower or low > upper else INCONCLUSIVE
+    rules = {
+        ">=": (low >= threshold, high < threshold),
+        ">": (low > threshold, high <= threshold),
+        "<=": (high <= threshold, low > threshold),
+        "<": (high < threshold, low >= threshold),
+    }
+    if op not in rules:
+        raise ValueError(f"op {op!r}; allowed: {', '.join(OPERATORS)}")
+    holds, fails = rules[op]
+    return HOLDS if holds else FAILS if fails else INCONCLUSIVE
+
+
+def combine(verdicts) -> str:
+    """One verdict from several (one per group): fails if any fails, holds if all hold, else inconclusive."""
+    verdicts = list(verdicts)
+    if FAILS in verdicts:
+        return FAILS
+    return HOLDS if verdicts and all(v == HOLDS for v in verdicts) else INCONCLUSIVE

@@ -84,22 +84,38 @@ def cross_table(summary: pd.DataFrame, value: str, trained: str, evaluated: str)
 
 
 def cross_table_with_paper(
-    summary: pd.DataFrame, value: str, trained: str, evaluated: str, paper: dict[str, list[float]], title: str = ""
+    summary: pd.DataFrame,
+    value: str,
+    trained: str,
+    evaluated: str,
+    paper: dict[float, dict[float, float]],
+    title: str = "",
 ) -> pd.DataFrame:
-    """Mean (std) of `value` per evaluated row and trained column, each cell with the paper's value beside it."""
+    """Mean (std) of `value` per evaluated row and trained column, each cell with the paper's value beside it.
+
+    `paper` is keyed by the evaluated value, then by the trained value, so that a cell finds its paper value by
+    key, whatever subset of the sweep ran.
+    """
     means = cross_table(summary, value, trained, evaluated)
     spreads = ok_runs(summary).groupby([evaluated, trained])[value].std(ddof=1).unstack(trained)
     rows = []
-    for index, (row_label, paper_row) in zip(means.sort_index().index, paper.items(), strict=False):
-        row = {evaluated: f"{index:g} ({row_label})"}
-        for k, column in enumerate(sorted(means.columns)):
+    for index in means.sort_index().index:
+        paper_row = paper_cell(paper, index) or {}
+        row = {evaluated: f"{index:g}"}
+        for column in sorted(means.columns):
             spread = spreads.loc[index, column]
             cell = f"{means.loc[index, column]:.2f}" + (f" ± {spread:.2f}" if spread == spread else "")
-            row[f"{trained}={column:g}"] = cell + (f" (paper {paper_row[k]:g})" if k < len(paper_row) else "")
+            reference = paper_cell(paper_row, column)
+            row[f"{trained}={column:g}"] = cell + (f" (paper {reference:g})" if reference is not None else "")
         rows.append(row)
     table = pd.DataFrame(rows)
     table.attrs["title"] = title or f"{value}: rows {evaluated}, columns {trained}"
     return table
+
+
+def paper_cell(cells: dict, key: float):
+    """The entry of a paper table whose numeric key equals key (YAML may read 1 and 1.0 alike), or None."""
+    return next((v for k, v in cells.items() if abs(float(k) - float(key)) < 1e-9), None)
 
 
 def summary_columns(summary: pd.DataFrame, columns: list[str], title: str = "") -> pd.DataFrame:

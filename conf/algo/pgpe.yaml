@@ -7,7 +7,7 @@ initial_vector: [11.6, 100.0, 100.0, 100.0, 4.3, 4.3, 4.3, 4.3]  # chosen: ≈ 2
 initial_std: [0.2, 30.0, 30.0, 30.0, 0.3, 0.3, 0.3, 0.3]  # σ of θ: of ln τ* and ln u* (relative), of ω* (absolute); chosen
 initial_spread: 1.0  # each seed starts its mean this many σ away at random (the paper's "varying initial conditions")
 samples: 15  # N, CPGs swum per episode (paper: 15)
-max_episodes: 40  # episode cap; the paper converged in about 15
+max_episodes: 40  # episode cap; chosen: the paper has none (it converged in about 15)
 steady_swim_s: 40.0  # the final CPG also swims this long for its steady speed (0: not); the model starts up slowly
 tau_bounds_s: [0.01, 1.0]  # τ is kept in this range (0.01 s keeps the CPG's step dt/τ ≤ 0.2 at 2 ms; 1 s ≈ 0.23 Hz)
 adaptation: 4.5  # β, the self-inhibition (adaptation) gain of eq. 1 (paper: 4.5)
@@ -21,6 +21,6 @@ learning_rate: 1.0  # γ after the warm-up, and in it when rewards vary little (
 protective_learning_rate: 0.2  # warm-up γ when a step would take some σ below its floor (paper: 0.2)
 boost_variance: 0.2  # warm-up rewards' normalized variance below which γ = learning_rate (paper: 0.2)
 stop_variance: 0.03  # learning stops when the rewards' normalized variance is below this (paper: 0.03)
-max_std_change: 1.5  # guard, not in the paper: σ changes by at most this factor per episode
-max_mean_step: 2.0  # guard, not in the paper: μ moves by at most this many σ per episode
+max_std_change: 1.5  # σ changes by at most this factor per episode; chosen: a guard the paper does not have
+max_mean_step: 2.0  # μ moves by at most this many σ per episode; chosen: a guard the paper does not have
 reward_scale: 1.0e-3  # rewards (m/s) are divided by this: the paper's unit, mm/s, for its thresholds

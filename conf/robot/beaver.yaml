@@ -22,7 +22,7 @@ limb_density_kg_m3: 1200.0  # mean density of thigh, calf and foot (printed shel
 web_density_kg_m3: 1100.0  # the web's density (rubber); chosen
 tail_density_kg_m3: 1100.0  # the tail's density (an elastic, fairly hard material, paper §2.1); chosen
 buoyancy_ratio: 1.0  # buoyancy / weight: near-neutral, as a trimmed underwater robot; chosen
-cob_above_com_m: 0.01  # the centre of buoyancy above the cycle-averaged centre of mass: pitch stability; chosen
+cob_above_com_m: 0.01  # the centre of buoyancy above the cycle-averaged centre of mass; chosen: the paper gives none, and a CoB above the CoM makes the pitch statically stable
 web_fold_deg: 60.0  # how far the web folds back on the recovery (the hinge's open stop is at 0); chosen
 web_stiffness_nm_per_rad: 0.002  # the web's weak spring back to open; chosen
 web_damping_nms_per_rad: 0.0001  # the web hinge's own damping; chosen (the water damps it far more)

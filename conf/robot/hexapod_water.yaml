@@ -18,7 +18,7 @@ quadratic_damping_heave_n_s2_m2: 37.5  # Z_|w|w, chosen: ½ ρ C_d A, C_d 1, top
 quadratic_damping_yaw_n_m_s2: 0.01  # N_|r|r, chosen: of the order of ρ C_d A (L/2)³ for the side area
 thrust_limit_surge_n: 0.3  # largest surge force of the paddling legs, chosen: gives a top speed ≈ 0.12 m/s
 thrust_limit_sway_n: 0.15  # largest sway force, chosen (the paper's controllers do not use sway)
-thrust_limit_heave_n: 0.4  # largest heave force, chosen: gives a top descent speed ≈ 0.07 m/s
+thrust_limit_heave_n: 0.4  # largest heave force; fitted: to the paper's ≈ 0.06 m/s descent (a top descent speed ≈ 0.07 m/s)
 thrust_limit_yaw_n_m: 0.04  # largest yaw moment, chosen: about 0.3 N of differential thrust on a 0.12 m arm
 net_buoyancy_n: 0.05  # buoyancy minus weight at zero thrust, chosen: slightly positive (≈ 5 g), it floats up
 timestep_s: 0.01  # fixed RK4 step, chosen (the slowest time constant is ~1 s, the fastest ~0.3 s)

@@ -1,0 +1,97 @@
+"""The deviations register: config values that depart from the paper or that the paper does not give.
+
+A value of a robot, task or algo entry carries its tag in its YAML comment, after a semicolon or first:
+
+    action_authority: 2.0  # × the paper's slopes; changed from the paper: at ×1 the loops barely move the pitch
+    cabin_radius_m: 0.06  # the cabin cylinder's radius; chosen: its length follows from buoyancy_ratio
+    lambda_gain: 0.46  # λ of eq. 3 (paper, Fig. 2; fitted: lmfit on the fin traces)
+
+The tags are `changed from the paper` (the paper gives another value), `fitted` (fitted to the paper's
+observations) and `chosen` (the paper gives none); the words after the tag are the reason.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from bioswim.config import CONF_DIR
+
+TAGS = ("changed from the paper", "fitted", "chosen")  # in the order the report lists them
+TAG_PATTERN = re.compile(r"(?:^|[;(]\s*)(changed from the paper|fitted|chosen)\b:?\s*(.*)$")
+LINE_PATTERN = re.compile(r"^(?P<indent> *)(?P<key>[A-Za-z_][A-Za-z0-9_]*):(?P<value>[^#]*?)\s*(?:#\s*(?P<note>.*))?$")
+GROUPS = ("robot", "task", "algo")
+
+
+@dataclass(frozen=True)
+class Deviation:
+    """One tagged config value: where it is, its value, its tag and the comment that gives the reason."""
+
+    config: str  # e.g. robot/beaver.yaml
+    key: str  # dotted within the entry, e.g. gait.frequency_hz
+    value: str
+    tag: str
+    reason: str
+
+
+def entry_values(path: Path) -> list[tuple[str, str, str]]:
+    """(dotted key, value as written, comment) for every scalar value of a config entry file."""
+    found, parents = [], []  # parents: (indent, key) of the mappings the current line is inside
+    for line in path.read_text().splitlines():
+        match = LINE_PATTERN.match(line)
+        if not match:
+            continue
+        indent = len(match["indent"])
+        parents = [(i, k) for i, k in parents if i < indent]
+        value = match["value"].strip()
+        if not value:  # a mapping opens
+            parents.append((indent, match["key"]))
+            continue
+        if match["key"] != "_target_" and parents[:1] != [(0, "defaults")]:
+            found.append((".".join([*(k for _, k in parents), match["key"]]), value, (match["note"] or "").strip()))
+    return found
+
+
+def tag_of(note: str) -> tuple[str, str] | None:
+    """(tag, reason) of a value's comment, or None when it carries no tag."""
+    match = TAG_PATTERN.search(note)
+    if match is None:
+        return None
+    return match[1], note
+
+
+def file_deviations(path: Path, config: str) -> list[Deviation]:
+    """The tagged values of one config entry file."""
+    deviations = []
+    for key, value, note in entry_values(path):
+        tagged = tag_of(note)
+        if tagged:
+            deviations.append(Deviation(config, key, value, *tagged))
+    return deviations
+
+
+def entry_files(group: str, name: str, conf_dir: Path = CONF_DIR) -> list[Path]:
+    """An entry's file and the files of the entries it builds on (its `defaults:` list), base first."""
+    path = conf_dir / group / f"{name}.yaml"
+    if not path.is_file():
+        return []
+    data = yaml.safe_load(path.read_text()) or {}
+    bases = [d for d in data.get("defaults", []) if isinstance(d, str) and d != "_self_"]
+    return [*(f for base in bases for f in entry_files(group, base, conf_dir)), path]
+
+
+def study_deviations(spec, conf_dir: Path = CONF_DIR) -> list[Deviation]:
+    """Every tagged value of the robot, task and algo entries a study uses (its own and those it sweeps)."""
+    seen, deviations = set(), []
+    for group in GROUPS:
+        names = [getattr(spec, group), *(str(v) for v in spec.sweep.get(group, []))]
+        for name in names:
+            for path in entry_files(group, name, conf_dir):
+                config = f"{group}/{path.name}"
+                if config not in seen:
+                    deviations += file_deviations(path, config)
+                    seen.add(config)
+    return sorted(deviations, key=lambda d: (TAGS.index(d.tag), d.config, d.key))

@@ -1,0 +1,270 @@
+"""Verdict tests of every claim check on hand-made summaries: it holds, fails, is inconclusive, and its edge case."""
+
+import pandas as pd
+import pytest
+
+from bioswim.analysis import claims, claims_sweeps
+from bioswim.analysis.statistics import FAILS, HOLDS, INCONCLUSIVE
+
+
+def runs(rows: list[dict]) -> pd.DataFrame:
+    """A summary: one row per dict, each its own run unless it names one, all finished unless it says."""
+    frame = pd.DataFrame(rows)
+    if "run" not in frame:
+        frame["run"] = [f"r{i}" for i in range(len(frame))]
+    if "seed" not in frame:
+        frame["seed"] = frame["run"].str.extract(r"(\d+)$")[0].astype(int)
+    frame["status"] = frame.get("status", "ok")
+    return frame.fillna({"status": "ok"})
+
+
+def ratio_rows(values: list[float]) -> pd.DataFrame:
+    """Runs of one metric `x`."""
+    return runs([{"x": v} for v in values])
+
+
+@pytest.mark.parametrize(
+    ("values", "verdict"),
+    [
+        ([0.97, 0.98, 0.99], HOLDS),
+        ([0.80, 0.82, 0.81], FAILS),
+        ([0.90, 0.99, 0.96], INCONCLUSIVE),  # the t-interval straddles 0.95
+        ([0.99], INCONCLUSIVE),  # one run of a study that is not deterministic
+    ],
+)
+def test_mean_over_seeds(values, verdict):
+    result = claims.mean_over_seeds(ratio_rows(values), "x", ">=", 0.95)
+    assert result.verdict == verdict
+    assert result.n_runs_used == len(values) and result.threshold == "≥ 0.95"
+
+
+def test_mean_over_seeds_lets_one_run_decide_a_deterministic_study():
+    assert claims.mean_over_seeds(ratio_rows([0.99]), "x", ">=", 0.95, deterministic=True).verdict == HOLDS
+    assert claims.mean_over_seeds(ratio_rows([0.90]), "x", ">=", 0.95, deterministic=True).verdict == FAILS
+
+
+def test_mean_over_seeds_uses_a_bootstrap_from_5_runs_and_the_iqm_from_10():
+    five = claims.mean_over_seeds(ratio_rows([0.96, 0.97, 0.98, 0.99, 1.0]), "x", ">=", 0.95)
+    assert five.measured["all runs"]["method"] == "bootstrap" and five.verdict == HOLDS
+    ten = claims.mean_over_seeds(ratio_rows([0.96] * 11 + [0.0]), "x", ">=", 0.95)  # one outlying seed of 12
+    assert ten.measured["all runs"]["statistic"] == "IQM" and ten.verdict == HOLDS
+
+
+@pytest.mark.parametrize(
+    ("values", "verdict"),
+    [
+        ([1.02, 0.98, 1.01], HOLDS),
+        ([1.6, 1.5, 1.55], FAILS),
+        ([0.5, 1.5, 0.5, 1.5, 0.5, 1.5], FAILS),  # the edge: a mean of 1.0 from seeds far on either side
+        ([0.9, 1.2, 0.95], INCONCLUSIVE),
+    ],
+)
+def test_near_over_seeds_judges_each_seed_not_the_mean_of_ratios(values, verdict):
+    assert claims.near_over_seeds(ratio_rows(values), "x", 1.0, 0.15).verdict == verdict
+
+
+@pytest.mark.parametrize(
+    ("values", "statuses", "verdict"),
+    [
+        ([0.01, 0.02], ["ok", "ok"], HOLDS),
+        ([0.01, 0.2], ["ok", "ok"], FAILS),
+        ([0.01, None], ["ok", "failed"], INCONCLUSIVE),  # every finished run passes, but one did not finish
+        ([0.13, 0.13], ["ok", "ok"], HOLDS),  # the edge: at the threshold is within it
+    ],
+)
+def test_every_run(values, statuses, verdict):
+    frame = runs([{"e": v, "status": s} for v, s in zip(values, statuses, strict=True)])
+    assert claims.every_run(frame, ["e"], "<=", 0.13).verdict == verdict
+
+
+def test_every_run_counts_every_point_of_a_run():
+    frame = runs([{"run": "r0", "e": 0.01}, {"run": "r0", "e": 0.5}])  # the mean (0.255) would hide nothing here
+    assert claims.every_run(frame, ["e"], "<=", 0.13).verdict == FAILS
+
+
+@pytest.mark.parametrize(
+    ("flags", "statuses", "verdict"),
+    [
+        ([True, True], ["ok", "ok"], HOLDS),
+        ([True, False], ["ok", "ok"], FAILS),
+        ([True, None], ["ok", "failed"], INCONCLUSIVE),
+        (["True", "True"], ["ok", "ok"], HOLDS),  # the edge: flags read back from CSV as text
+    ],
+)
+def test_all_true(flags, statuses, verdict):
+    frame = runs([{"ok_flag": f, "status": s} for f, s in zip(flags, statuses, strict=True)])
+    assert claims.all_true(frame, "ok_flag").verdict == verdict
+
+
+def controller_rows(learned: list[float], baseline: list[float]) -> pd.DataFrame:
+    """Each run's learned controller and its own baseline, one row each."""
+    rows = []
+    for i, (a, b) in enumerate(zip(learned, baseline, strict=True)):
+        rows += [{"run": f"r{i}", "controller": "learned", "m": a}, {"run": f"r{i}", "controller": "base", "m": b}]
+    return runs(rows)
+
+
+@pytest.mark.parametrize(
+    ("learned", "baseline", "verdict"),
+    [
+        ([4.0, 4.2, 3.9], [10.0, 10.5, 9.8], HOLDS),
+        ([8.0, 8.2, 7.9], [10.0, 10.5, 9.8], FAILS),
+        ([3.0, 6.0, 4.5], [10.0, 10.0, 10.0], INCONCLUSIVE),
+        ([4.0, 4.0, 4.0], [10.0, -1.0, 10.0], FAILS),  # the edge: a reference that is not positive
+    ],
+)
+def test_ratio_between(learned, baseline, verdict):
+    frame = controller_rows(learned, baseline)
+    result = claims.ratio_between(frame, "m", {"controller": "learned"}, {"controller": "base"}, "<=", 0.5)
+    assert result.verdict == verdict
+
+
+@pytest.mark.parametrize(
+    ("larger", "smaller", "or_equal", "verdict"),
+    [
+        ([0.9, 0.95, 0.92], [0.5, 0.55, 0.52], False, HOLDS),
+        ([0.5, 0.55, 0.52], [0.9, 0.95, 0.92], False, FAILS),
+        ([0.9, 0.5, 0.7], [0.6, 0.8, 0.65], False, INCONCLUSIVE),
+        ([0.8, 0.8, 0.8], [0.8, 0.8, 0.8], False, FAILS),  # the edge: a tie is not "more than"
+        ([0.8, 0.8, 0.8], [0.8, 0.8, 0.8], True, HOLDS),  # ... but is "at least as much"
+    ],
+)
+def test_greater_than(larger, smaller, or_equal, verdict):
+    frame = controller_rows(larger, smaller)
+    result = claims.greater_than(frame, "m", {"controller": "learned"}, {"controller": "base"}, or_equal=or_equal)
+    assert result.verdict == verdict
+
+
+def test_greater_than_compares_different_runs_as_a_difference_of_means():
+    rows = [{"gait": "a", "m": v, "run": f"a{i}"} for i, v in enumerate([0.9, 0.91, 0.92])]
+    rows += [{"gait": "b", "m": v, "run": f"b{i}"} for i, v in enumerate([0.5, 0.52, 0.51])]
+    result = claims.greater_than(runs(rows), "m", {"gait": "a"}, {"gait": "b"})
+    assert result.verdict == HOLDS and result.measured["all runs"]["statistic"] == "difference of means"
+
+
+def spread_rows(tau: list[float], other: list[float]) -> pd.DataFrame:
+    """Repeats of one group: a parameter `tau` and another, `w`."""
+    return runs([{"tail": "t", "tau": a, "w": b} for a, b in zip(tau, other, strict=True)])
+
+
+@pytest.mark.parametrize(
+    ("tau", "other", "verdict"),
+    [
+        ([5.0, 5.1, 4.9, 5.05, 4.95], [50.0, 90.0, 20.0, 70.0, 35.0], HOLDS),
+        ([5.0, 9.0, 2.0, 7.0, 3.5], [50.0, 50.5, 49.5, 50.2, 49.8], FAILS),
+        ([5.0, 5.5, 4.5, 5.2, 4.8], [50.0, 55.0, 45.0, 52.0, 48.0], INCONCLUSIVE),  # equal spreads
+        ([5.0, 5.1, 4.9], [50.0, 90.0, 20.0], INCONCLUSIVE),  # the edge: 3 repeats give no interval of a spread
+    ],
+)
+def test_smallest_relative_spread(tau, other, verdict):
+    result = claims.smallest_relative_spread(spread_rows(tau, other), ["tau", "w"], "tau", ["tail"])
+    assert result.verdict == verdict
+
+
+def sweep_rows(speeds: dict[str, list[float]], over: list[float], seeds: int = 1) -> pd.DataFrame:
+    """A waveform × frequency sweep: speeds[waveform][k] at over[k], the same in each seed."""
+    rows = [
+        {"waveform": w, "f": f, "v": v, "seed": s, "run": f"{w},{f},{s}"}
+        for s in range(seeds)
+        for w, values in speeds.items()
+        for f, v in zip(over, values, strict=True)
+    ]
+    return runs(rows)
+
+
+@pytest.mark.parametrize(
+    ("square", "verdict"),
+    [
+        ([2.0, 5.0, 3.0], HOLDS),
+        ([0.5, 5.0, 3.0], FAILS),
+        ([1.0, 5.0, 3.0], FAILS),  # the edge: a tie at one frequency is not "highest"
+    ],
+)
+def test_wins_at_fraction(square, verdict):
+    frame = sweep_rows({"square": square, "sine": [1.0, 4.0, 2.0]}, [0.5, 1.0, 2.0])
+    result = claims_sweeps.wins_at_fraction(frame, "v", {"waveform": "square"}, "f", [], 1.0, deterministic=True)
+    assert result.verdict == verdict
+
+
+def test_wins_at_fraction_is_inconclusive_from_one_seed_of_a_random_study():
+    frame = sweep_rows({"square": [2.0, 5.0, 3.0], "sine": [1.0, 4.0, 2.0]}, [0.5, 1.0, 2.0])
+    assert claims_sweeps.wins_at_fraction(frame, "v", {"waveform": "square"}, "f", [], 1.0).verdict == INCONCLUSIVE
+
+
+@pytest.mark.parametrize(
+    ("speeds", "seeds", "verdict"),
+    [
+        ([1.0, 3.0, 2.0], 3, HOLDS),
+        ([1.0, 2.0, 3.0], 3, FAILS),  # the best at the sweep's edge: censored, no interior optimum shown
+        ([1.0, 3.0, 2.0], 1, INCONCLUSIVE),  # one seed of a study that is not deterministic
+    ],
+)
+def test_interior_optimum(speeds, seeds, verdict):
+    frame = sweep_rows({"square": speeds}, [0.5, 1.0, 2.0], seeds=seeds)
+    assert claims_sweeps.interior_optimum(frame, "v", "f", ["waveform"]).verdict == verdict
+
+
+def stiffness_rows(curves: dict[float, list[float]]) -> pd.DataFrame:
+    """Speed against frequency (1..5 Hz) for each fin stiffness, one seed."""
+    rows = [
+        {"k": k, "f": float(f), "v": v, "run": f"k={k}", "seed": 0}
+        for k, speeds in curves.items()
+        for f, v in zip(range(1, 6), speeds, strict=True)
+    ]
+    return runs(rows)
+
+
+@pytest.mark.parametrize(
+    ("curves", "verdict"),
+    [
+        ({1.0: [1, 3, 2, 1, 0], 2.0: [1, 2, 3, 2, 1], 3.0: [0, 1, 2, 3, 1]}, HOLDS),
+        ({1.0: [1, 2, 3, 2, 1], 2.0: [1, 3, 2, 1, 0]}, FAILS),
+        ({1.0: [1, 3, 2, 1, 0], 2.0: [1, 2, 3, 2, 1], 3.0: [0, 1, 2, 3, 4]}, INCONCLUSIVE),  # 5 Hz: the edge
+        ({1.0: [1, 3, 2, 1, 0], 2.0: [1, 3, 2, 1, 0]}, FAILS),  # the edge: an optimum that stays is no rise
+    ],
+)
+def test_optimum_moves_with(curves, verdict):
+    frame = stiffness_rows(curves)
+    assert claims_sweeps.optimum_moves_with(frame, "v", "f", "k", deterministic=True).verdict == verdict
+
+
+def terrain_rows(table: dict[float, dict[float, list[float]]]) -> pd.DataFrame:
+    """Cross-evaluation rows: table[trained][evaluated] = one distance per training seed."""
+    rows = []
+    for trained, walks in table.items():
+        for evaluated, distances in walks.items():
+            for seed, d in enumerate(distances):
+                rows.append({"tr": trained, "ev": evaluated, "d": d, "seed": seed, "run": f"{trained},{seed}"})
+    return runs(rows)
+
+
+def diagonal_table(own: float, rival: float, spread: float = 0.05) -> dict:
+    """Two policies on two terrains: each walks `own` on its own terrain, `rival` on the other's."""
+    noise = [-spread, 0.0, spread]
+    return {
+        0.0: {0.0: [own + e for e in noise], 1.0: [rival + e for e in noise]},
+        1.0: {0.0: [rival + e for e in noise], 1.0: [own + e for e in noise]},
+    }
+
+
+@pytest.mark.parametrize(
+    ("own", "rival", "spread", "verdict"),
+    [(6.5, 5.5, 0.05, HOLDS), (5.5, 6.5, 0.05, FAILS), (6.0, 5.9, 0.5, INCONCLUSIVE), (6.0, 6.0, 0.0, FAILS)],
+)
+def test_best_on_own_condition(own, rival, spread, verdict):
+    frame = terrain_rows(diagonal_table(own, rival, spread))
+    assert claims_sweeps.best_on_own_condition(frame, "d", "tr", "ev").verdict == verdict
+
+
+@pytest.mark.parametrize(
+    ("flat", "rugged", "verdict"),
+    [
+        ([6.7, 6.8, 6.75], [6.2, 6.3, 6.25], HOLDS),
+        ([6.7, 6.8, 6.75], [3.0, 3.1, 3.2], FAILS),
+        ([6.7, 6.8, 6.75], [5.0, 7.0, 5.8], INCONCLUSIVE),
+        ([-0.5, -0.6, -0.4], [-3.0, -2.9, -2.8], FAILS),  # the edge: two negative distances make no ratio
+    ],
+)
+def test_downward_compatible(flat, rugged, verdict):
+    frame = terrain_rows({0.0: {0.0: flat}, 1.5: {0.0: rugged}})
+    assert claims_sweeps.downward_compatible(frame, "d", "tr", "ev", 0.85).verdict == verdict

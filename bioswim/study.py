@@ -16,7 +16,7 @@ import pandas as pd
 import yaml
 
 from bioswim.analysis.claims import ClaimResult, select_rows
-from bioswim.analysis.plots import figure_mark, placeholder_figure
+from bioswim.analysis.figure_files import figure_mark, placeholder_figure
 from bioswim.analysis.statistics import FAILS, HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
 from bioswim.deviations import Deviation, study_deviations

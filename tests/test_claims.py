@@ -268,3 +268,14 @@ def test_best_on_own_condition(own, rival, spread, verdict):
 def test_downward_compatible(flat, rugged, verdict):
     frame = terrain_rows({0.0: {0.0: flat}, 1.5: {0.0: rugged}})
     assert claims_sweeps.downward_compatible(frame, "d", "tr", "ev", 0.85).verdict == verdict
+
+
+def test_values_are_measured_beside_the_paper_without_a_verdict():
+    from bioswim.analysis import values
+
+    frame = sweep_rows({"square": [1.0, 3.0, 2.0], "sine": [1.0, 2.0, 3.0]}, [0.5, 1.0, 2.0])
+    assert values.best_of(frame, "v", "f", ["waveform"]) == {"waveform=sine": ["2 (edge)"], "waveform=square": ["1"]}
+    speeds = runs([{"tail": "a", "s": s} for s in (20.0, 22.0, 24.0)])
+    assert values.mean_of(speeds, "s", ["tail"])["tail=a"]["estimate"] == pytest.approx(22.0)
+    pitch = runs([{"lo": -3.0, "hi": 16.0}, {"lo": -1.0, "hi": 14.0}])
+    assert values.range_of(pitch, "lo", "hi")["all runs"]["hi"]["estimate"] == pytest.approx(15.0)

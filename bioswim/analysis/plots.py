@@ -6,8 +6,6 @@ NAME.csv as a DataFrame.
 
 from __future__ import annotations
 
-from contextlib import contextmanager
-from contextvars import ContextVar
 from pathlib import Path
 
 import matplotlib
@@ -17,10 +15,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from bioswim.analysis.figure_files import save
 from bioswim.analysis.statistics import bootstrap_ci
 from bioswim.analysis.tables import cross_table, group_label, ok_runs, optimum_table, seed_mean
-
-CORNER_MARK: ContextVar[str | None] = ContextVar("corner_mark", default=None)  # set by figure_mark
 
 
 def metric_vs_sweep(
@@ -77,34 +74,6 @@ def optimum_vs(
     if hue:
         ax.legend(title=hue, fontsize=8)
     save(fig, path)
-
-
-def placeholder_figure(path: Path, message: str) -> None:
-    """A figure that only says why the real one could not be drawn."""
-    fig, ax = plt.subplots(figsize=(5, 1.5))
-    ax.axis("off")
-    ax.text(0.5, 0.5, message, ha="center", va="center", fontsize=9)
-    save(fig, path)
-
-
-@contextmanager
-def figure_mark(text: str | None):
-    """Within this block every saved figure carries `text` in its lower right corner (a profile's name)."""
-    token = CORNER_MARK.set(text)
-    try:
-        yield
-    finally:
-        CORNER_MARK.reset(token)
-
-
-def save(fig, path: Path) -> None:
-    """Write a figure to a PNG file (with the corner mark, if one is set) and free it."""
-    fig.tight_layout()
-    if CORNER_MARK.get():
-        fig.text(0.995, 0.005, CORNER_MARK.get(), ha="right", va="bottom", fontsize=8, color="firebrick", alpha=0.8)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def groups_of(summary: pd.DataFrame, by: list[str]):

@@ -22,10 +22,10 @@ hyperparameters:  # passed to D3QN (SB3's DQN arguments plus double and explorat
   batch_size: 32  # minibatch size of each gradient step (paper)
   tau: 0.05  # soft update rate of the target network (paper); SB3 applies it every target_update_interval
   target_update_interval: 80  # env steps between soft target updates (paper: delayed update step 80)
-  exploration_initial_eps: 0.95  # ε of the first ε-greedy step (paper's "decay factor" 0.95, read as ε)
+  exploration_initial_eps: 0.95  # ε of the first ε-greedy step; chosen: the paper's "decay factor" 0.95 read as ε (it also calls γ the decay factor)
   exploration_final_eps: 0.05  # ε floor (paper: 0.05 "to ensure the robot's exploration")
   exploration_decay_per_step: 0.005  # ε falls by this per step after learning_starts: the floor after 180 steps
-  gamma: 0.9  # discount; not given by the paper: 0.9 (a ≈ 10-step, 2.5 s horizon) suits pitch holding
+  gamma: 0.9  # discount; chosen: the paper gives none, and 0.9 (a ≈ 10-step, 2.5 s horizon) suits pitch holding
   buffer_size: 10000  # replay capacity: the whole 10k-step run
   learning_starts: 100  # env steps of uniform random actions (one episode) before the first update
   train_freq: 1  # update after every env step

@@ -6,7 +6,7 @@
 _target_: bioswim.learn.sb3_learner.SB3Learner
 algorithm: bioswim.learn.droq.DroQ  # SAC with DroQ's critics (bioswim/learn/droq.py), in SB3's style
 policy: MlpPolicy  # DroQPolicy
-total_steps: 3500  # env-step budget (REFERENCE.md: SAC at UTD 20 reached 0.9–0.95 of the best square wave by 3,500)
+total_steps: 3500  # env-step budget; chosen: the paper gives none (REFERENCE.md: SAC at UTD 20 reached 0.9–0.95 of the best square wave by 3,500)
 eval_every_steps: 500  # evaluate the deterministic policy every this many env steps
 n_envs: 1  # one env: every env step is followed by gradient_steps updates
 torch_threads: 1  # torch CPU threads of this run
@@ -19,7 +19,7 @@ device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
 normalize_rewards: true  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
 policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   dropout_rate: 0.05  # dropout after each hidden linear layer of the critics (paper: 0.05)
-  layer_norm: true  # layer norm after the dropout (DroQ)
+  layer_norm: true  # layer norm after the dropout; chosen: DroQ's own design, the paper names only the dropout
   net_arch: [256, 256]  # hidden layers of actor and critics
 hyperparameters:  # passed to SB3's SAC as they are
   learning_rate: 3.0e-4  # Adam step size of actor, critics and entropy coefficient

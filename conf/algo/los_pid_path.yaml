@@ -8,4 +8,4 @@ surge_gains: [3.0, 1.5, 0.0]  # surge PID kp, ki, kd (N per m/s ...); chosen
 depth_gains: [4.0, 0.5, 4.0]  # depth PID kp, ki, kd (N per m ...); chosen
 hold_depth_m: 0.3  # the depth held while following the path; chosen
 control_period_s: 0.05  # control step (20 Hz); chosen
-along_track_fallback: true  # also switch a waypoint once passed along its segment (a missed circle cannot loop)
+along_track_fallback: true  # also switch a waypoint once passed along its segment; chosen: not in the paper, so that a missed circle cannot loop

@@ -2,7 +2,7 @@
 _target_: bioswim.learn.sb3_learner.SB3Learner
 algorithm: stable_baselines3.PPO  # the SB3 class (or one written in SB3's style) to train
 policy: MlpPolicy  # SB3 policy: two hidden layers of 64 for actor and critic
-total_steps: 100000  # env-step budget; SB3's PPO matches the best square wave within ~100k steps here
+total_steps: 100000  # env-step budget; chosen: the paper gives none (120k steps for discrete PPO on the robot)
 eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps (paper: 5000)
 n_envs: 1  # envs stepped together; the fish runs them all in one numpy step
 torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)

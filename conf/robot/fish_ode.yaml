@@ -6,9 +6,9 @@ servo_smoothing_rad: 0.29  # Δ, the error at which the servo leaves its speed l
 fin_natural_frequency_rad_s: 12.5  # ω0 of the fin oscillator, eq. 4 (paper's fit; the authors' code used 11.8)
 fin_damping: 1.2  # ξ in eq. 4, the fin's damping term is ξ ω0 α' (paper's fit; the authors' code used 1.13)
 thrust_coefficient: 0.0129  # Ct in eq. 5, N·s²/rad² (paper's ridge regression, Fig. 2a)
-drag_coefficient: 0.254  # Cd in eq. 5; not in the paper: the value of the authors' public simulation code
-mass_kg: 1.0  # m in eq. 5; not in the paper: the authors' simulation code used 1 (dimensionless units)
-flow_speed_m_s: 0.06  # U, the opposing water-tunnel flow (paper, section III: 60 mm/s)
+drag_coefficient: 0.254  # Cd in eq. 5; chosen: the paper gives no value, this is its authors' public simulation code's
+mass_kg: 1.0  # m in eq. 5; chosen: the paper gives no value, its authors' simulation code used 1 (dimensionless units)
+flow_speed_m_s: 0.06  # U, the opposing water-tunnel flow (paper, section III: 60 mm/s); changed from the paper: drag acts on the speed through the water, x' + U (eq. 5 has no flow term)
 command_limit_deg: 60.0  # the servo's range, φc ∈ [−60°, 60°] (paper, section IV.A)
-timestep_s: 0.02  # integration step; the paper's simulator sampled at 20 ms (the scheme is exact for the fin)
+timestep_s: 0.02  # integration step, the paper's 20 ms; changed from the paper (backward Euler): servo and fin integrated exactly, the body by Heun's method
 speed_bound_m_s: 100.0  # a speed beyond this means the simulation diverged

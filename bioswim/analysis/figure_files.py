@@ -1,0 +1,42 @@
+"""Figure files: every figure is saved through here, with the study's profile in its corner when it is not `full`."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+from contextvars import ContextVar
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+CORNER_MARK: ContextVar[str | None] = ContextVar("corner_mark", default=None)  # set by figure_mark
+
+
+def placeholder_figure(path: Path, message: str) -> None:
+    """A figure that only says why the real one could not be drawn."""
+    fig, ax = plt.subplots(figsize=(5, 1.5))
+    ax.axis("off")
+    ax.text(0.5, 0.5, message, ha="center", va="center", fontsize=9)
+    save(fig, path)
+
+
+@contextmanager
+def figure_mark(text: str | None):
+    """Within this block every saved figure carries `text` in its lower right corner (a profile's name)."""
+    token = CORNER_MARK.set(text)
+    try:
+        yield
+    finally:
+        CORNER_MARK.reset(token)
+
+
+def save(fig, path: Path) -> None:
+    """Write a figure to a PNG file (with the corner mark, if one is set) and free it."""
+    fig.tight_layout()
+    if CORNER_MARK.get():
+        fig.text(0.995, 0.005, CORNER_MARK.get(), ha="right", va="bottom", fontsize=8, color="firebrick", alpha=0.8)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -97,7 +97,7 @@ def run_study(overrides: list[str], config_dirs: list[Path], command: list[str],
     """
     from bioswim.lock import study_lock
     from bioswim.provenance import PROVENANCE, now, provenance
-    from bioswim.records import write_atomic
+    from bioswim.records import settle_stale_runs, write_atomic
     from bioswim.study import aggregate
 
     config_dirs = config_dirs + searchpath_dirs(overrides)
@@ -111,32 +111,6 @@ def run_study(overrides: list[str], config_dirs: list[Path], command: list[str],
         launch_hydra(plan.hydra_argv(), config_dirs[:1])
         write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
         return aggregate(plan.sweep_dir), plan.sweep_dir
-
-
-def settle_stale_runs(study_dir: Path, run_names: list[str], rerun_stale: bool) -> None:
-    """Say which finished runs another commit made; with rerun_stale, clear their result so that they run again."""
-    from bioswim.provenance import code_version
-    from bioswim.records import RESULT, read_result
-
-    current = code_version()["git_commit"]
-    stale = {}
-    for name in run_names:
-        result = read_result(study_dir / "runs" / name)
-        if result is not None and result.get("git_commit") != current:
-            stale[name] = result.get("git_commit") or "no commit recorded"
-    if not stale:
-        return
-    commits = ", ".join(sorted(set(stale.values())))
-    if rerun_stale:
-        for name in stale:
-            (study_dir / "runs" / name / RESULT).unlink()
-        print(f"bioswim: running again {len(stale)} finished runs of another commit ({commits})", file=sys.stderr)
-    else:
-        print(
-            f"bioswim: {len(stale)} finished runs come from another commit ({commits}); kept "
-            "(--rerun-stale runs them again)",
-            file=sys.stderr,
-        )
 
 
 def validated_plan(overrides: list[str], config_dirs: list[Path]):

@@ -6,11 +6,14 @@ import hashlib
 import json
 import math
 import os
+import sys
 import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from bioswim.provenance import code_version
 
 RESULT = "result.json"
 CONFIG = "config.yaml"
@@ -92,3 +95,26 @@ def format_column(values: np.ndarray) -> list[str]:
     if values.dtype.kind in "iuf":
         return list(map(repr, values.astype(float).tolist()))
     return list(map(str, values.tolist()))
+
+
+def settle_stale_runs(study_dir: Path, run_names: list[str], rerun_stale: bool) -> None:
+    """Say which finished runs another commit made; with rerun_stale, clear their result so that they run again."""
+    current = code_version()["git_commit"]
+    stale = {}
+    for name in run_names:
+        result = read_result(study_dir / "runs" / name)
+        if result is not None and result.get("git_commit") != current:
+            stale[name] = result.get("git_commit") or "no commit recorded"
+    if not stale:
+        return
+    commits = ", ".join(sorted(set(stale.values())))
+    if rerun_stale:
+        for name in stale:
+            (study_dir / "runs" / name / RESULT).unlink()
+        print(f"bioswim: running again {len(stale)} finished runs of another commit ({commits})", file=sys.stderr)
+    else:
+        print(
+            f"bioswim: {len(stale)} finished runs come from another commit ({commits}); kept "
+            "(--rerun-stale runs them again)",
+            file=sys.stderr,
+        )

@@ -9,7 +9,7 @@ table are in `claims_sweeps.py`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -44,7 +44,6 @@ class ClaimResult:
     threshold: str = ""
     statistic: str = ""
     n_runs_used: int = 0
-    notes: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:

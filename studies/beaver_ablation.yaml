@@ -1,6 +1,6 @@
 # Seed 000's algorithm taken apart on the alternate gait: plain DQN, double only, dueling only and D3QN, each
-# 3 seeds. Which of the two ideas matters for holding the beaver's pitch within ±1°?
-# Full profile on this machine (2 cores): about 6 minutes (12 runs of 10k env steps).
+# 5 seeds. Which of the two ideas matters for holding the beaver's pitch within ±1°?
+# Full profile on this machine (2 cores): about 10 minutes (20 runs of 10k env steps).
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 9-11
 description: DQN, double DQN, dueling DQN and D3QN holding the alternate gait's pitch

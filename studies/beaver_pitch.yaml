@@ -3,7 +3,7 @@
 # gait (the paper's comparison, Fig. 11) and the best constant loop (does learning add more than a trim?).
 # The paper: without RL the pitch spans [−3°, 16°] (synchronous) and [−1°, 16°] (alternate); with RL it stays
 # within ±6° and ±1° after about 30 steps; the alternate gait learns better.
-# Full profile on this machine (2 cores): about 3 minutes (6 runs of 10k env steps, ≈ 30 s each).
+# Full profile on this machine (2 cores): about 5 minutes (10 runs of 10k env steps, ≈ 30 s each).
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 8-11
 description: D3QN holds the beaver's pitch while it paddles, against the plain gait and the best constant loop

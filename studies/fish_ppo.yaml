@@ -1,7 +1,7 @@
 # Seed 001, Fig. 6a and 12: PPO on the true state [x, x', α, α'] with φc ∈ [−60°, 60°]. The paper: learning
 # converges to bang-bang (square-wave) control at the best frequency. Each run compares its best evaluated
 # episode with square waves on the same task (same episode, same measurement).
-# Full profile on this machine (2 cores): about 1 minute a seed at 100k env steps, 3 seeds ≈ 3 minutes.
+# Full profile on this machine (2 cores): about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 6a, 12
 description: PPO on the true state learns bang-bang control at the best square-wave frequency

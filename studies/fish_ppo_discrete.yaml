@@ -1,7 +1,7 @@
 # Seed 001, Fig. 11 and 12: PPO choosing among φc ∈ {−40°, 0, 40°}. The paper: PPO finds the square wave
 # near the best frequency, limited by the coarse sampling interval. Each run compares its best evaluated
 # episode with square waves on the same task (same episode, same measurement).
-# Full profile on this machine (2 cores): about 1 minute a seed at 100k env steps, 3 seeds ≈ 3 minutes.
+# Full profile on this machine (2 cores): about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 11, 12
 description: Discrete PPO (φc ∈ {−Φ, 0, Φ}, Φ = 40°) finds the square wave near the best frequency

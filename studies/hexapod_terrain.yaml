@@ -3,8 +3,8 @@
 # (3 terrain seeds each). The paper's table: each policy is best on its own terrain, and rugged-trained
 # policies stay competent on flatter ground. Hydra has no job dependencies, so each training run walks its
 # policy on all terrains (its cross_eval table) and the study pivots the rows.
-# Full profile on this machine (2 cores): 4 runs of 200k env steps, about 9 minutes with hydra/launcher=joblib
-# (2 runs at a time; ≈ 5 minutes a run); the cluster profile is the paper-scale budget.
+# Full profile on this machine (2 cores): 20 runs (4 terrains × 5 seeds) of 200k env steps, about 50 minutes
+# with hydra/launcher=joblib (2 runs at a time; ≈ 5 minutes a run); the cluster profile is the paper-scale budget.
 paper: 002_c1c7387fa6a9a991.txt
 figure: Table 1
 description: PPO gaits on four terrains and the policy × terrain distance table

@@ -80,7 +80,7 @@ def study_section(result: dict[str, Any], outputs: Path) -> list[str]:
     spec, folder = result["spec"], Path(result["folder"])
     relative = folder.relative_to(outputs) if folder.is_relative_to(outputs) else folder
     lines = ["", f"### `{spec.name}`: {spec.description} ({spec.figure})", ""]
-    lines += [f"{result['counts']}, in `{relative}` ([report]({relative}/report.md)).", ""]
+    lines += [f"{result['counts']}, in `{relative}` ([report]({relative}/report.md))."]
     links = {}
     for claim in result["claims"]:
         figure = figure_for(spec, claim["figure"])

@@ -35,7 +35,7 @@ overrides:
   robot.timestep_s: 0.01  # divides both protocols' control steps (the servo and fin are exact for a held command)
 sweep:
   algo: [droq]
-  task: [swim_speed_simulator_rl, swim_speed_robot_rl]
+  task: [swim_speed_robot_rl, swim_speed_simulator_rl]  # the paper's protocol first
   task.amplitude_deg: [20, 30]
 columns:
   task: protocol

@@ -137,6 +137,36 @@ def test_study_with_unknown_top_level_key(tmp_path: Path) -> None:
     assert snapshot(tmp_path) == before
 
 
+@pytest.mark.parametrize(
+    ("change", "expected"),
+    [
+        (
+            (
+                "    paper: Square wave forcing consistently",
+                "    kind: maybe\n    paper: Square wave forcing consistently",
+            ),
+            ["claims.0.kind", "'paper' or 'bioswim'"],
+        ),
+        (
+            ("    paper: Square wave forcing consistently outperforms other functions for speed maximization.\n", ""),
+            ["square_fastest", "quotes the paper", "kind: bioswim"],
+        ),
+        (
+            ("    figure: Fig. 5\n    check:", "    figure: Fig. 5\n    tolerance: {value: 0.1}\n    check:"),
+            ["claims.0.tolerance.reason", "required"],
+        ),
+    ],
+)
+def test_study_with_a_bad_claim(tmp_path: Path, change: tuple[str, str], expected: list[str]) -> None:
+    text = STUDY_FILE.read_text()
+    assert change[0] in text
+    path = write_study(tmp_path, "bad_claim", text.replace(change[0], change[1], 1))
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "--config-dir", str(tmp_path / "cfg"), "study=bad_claim")
+    assert_bad_input(result, tmp_path, str(path), *expected)
+    assert snapshot(tmp_path) == before
+
+
 def test_sweep_dir_is_an_existing_file(tmp_path: Path) -> None:
     existing = tmp_path / "not_a_folder.txt"
     existing.write_text("keep me\n")

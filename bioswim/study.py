@@ -15,7 +15,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from bioswim.analysis.claims import ClaimResult, select_rows
+from bioswim.analysis.claims import ClaimResult, runs_in, select_rows
 from bioswim.analysis.figure_files import figure_mark, placeholder_figure
 from bioswim.analysis.statistics import FAILS, HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
@@ -144,7 +144,7 @@ def planned_runs(summary: pd.DataFrame, where: dict[str, Any] | None) -> int:
         rows = select_rows(summary, where)
     except KeyError:
         rows = summary
-    return int(rows["run"].nunique()) if "run" in rows else len(rows)
+    return runs_in(rows)
 
 
 def check_claims(spec: StudySpec, summary: pd.DataFrame) -> list[dict[str, Any]]:

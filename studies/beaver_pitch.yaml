@@ -38,6 +38,7 @@ claims:
       metrics: [steps_to_stable]
       op: "<="
       threshold: 30
+      by: [gait]
       where: {controller: learned}
   - id: alternate_learns_better
     text: The alternate gait settles into its band sooner than the synchronous gait does into its own (fewer steps to stable)
@@ -60,6 +61,7 @@ claims:
       metrics: [mean_forward_speed]
       op: ">"
       threshold: 0.0
+      by: [gait]
       where: {controller: learned}
   - id: range_halved
     kind: bioswim

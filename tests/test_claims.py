@@ -279,3 +279,10 @@ def test_values_are_measured_beside_the_paper_without_a_verdict():
     assert values.mean_of(speeds, "s", ["tail"])["tail=a"]["estimate"] == pytest.approx(22.0)
     pitch = runs([{"lo": -3.0, "hi": 16.0}, {"lo": -1.0, "hi": 14.0}])
     assert values.range_of(pitch, "lo", "hi")["all runs"]["hi"]["estimate"] == pytest.approx(15.0)
+
+
+def test_every_run_per_group_names_the_group_that_fails():
+    frame = runs([{"gait": "a", "s": 10.0}, {"gait": "a", "s": 20.0}, {"gait": "b", "s": 94.0}])
+    result = claims.every_run(frame, ["s"], "<=", 30, by=["gait"])
+    assert result.verdict == FAILS
+    assert result.measured["s (gait=a)"]["verdict"] == HOLDS and result.measured["s (gait=b)"]["verdict"] == FAILS

@@ -82,6 +82,11 @@ def per_run(rows: pd.DataFrame, metric: str) -> pd.Series:
     return values.groupby(keys, sort=True).mean().dropna()
 
 
+def runs_in(rows: pd.DataFrame) -> int:
+    """How many runs the rows come from."""
+    return int(rows["run"].nunique()) if "run" in rows else len(rows)
+
+
 def groups_of(rows: pd.DataFrame, by: list[str]):
     """(label, rows) per group of `by` ('all runs' when there are none)."""
     if not by:
@@ -168,31 +173,36 @@ def passes(values: pd.Series, op: str, threshold) -> pd.Series:
 
 
 def every_run(
-    summary: pd.DataFrame, metrics: list[str], op: str, threshold, where: dict[str, Any] | None = None
+    summary: pd.DataFrame,
+    metrics: list[str],
+    op: str,
+    threshold,
+    by: list[str] = (),
+    where: dict[str, Any] | None = None,
 ) -> ClaimResult:
-    """Every listed metric meets the threshold in every planned run; measured is each one's worst run.
+    """Every listed metric meets the threshold in every planned run, per group of `by`; measured: the range.
 
     One run that does not is a counterexample (fails); when all finished runs do but some planned runs did
-    not finish, the claim is inconclusive.
+    not finish, the claim is inconclusive. Every row of a run counts (a run's points each).
     """
-    rows = select_rows(summary, where)
-    runs = ok_runs(rows)
-    planned = rows["run"].nunique() if "run" in rows else len(rows)
     text = threshold_text(op, threshold)
+    measured, verdicts, used = {}, [], 0
+    for label, rows in groups_of(select_rows(summary, where), list(by)):
+        runs, planned = ok_runs(rows), runs_in(rows)
+        used += runs_in(runs)
+        for metric in metrics:
+            if metric not in runs:
+                raise KeyError(metric)
+            values = pd.to_numeric(runs[metric], errors="coerce")
+            passing = passes(values, op, threshold)
+            failing = runs_in(runs[~passing.to_numpy()])
+            verdict = FAILS if failing else HOLDS if runs_in(runs) == planned > 0 else INCONCLUSIVE
+            entry = {"min": float(values.min()), "max": float(values.max())} if len(values) else {}
+            entry.update({"runs passing": f"{planned - failing} of {planned}", "verdict": verdict})
+            measured[f"{metric} ({label})" if by else metric] = entry
+            verdicts.append(verdict)
     expected = f"{', '.join(metrics)} {text} in every run{selection_text(where)}"
-    measured, verdicts = {}, []
-    for metric in metrics:
-        if metric not in runs:
-            raise KeyError(metric)
-        values = pd.to_numeric(runs[metric], errors="coerce")  # every row: a run's points each count
-        passing = passes(values, op, threshold)
-        worst = {"min": float(values.min()), "max": float(values.max())} if len(values) else None
-        failing = int(runs.loc[~passing, "run"].nunique()) if "run" in runs else int((~passing).sum())
-        measured[metric] = {"range over runs": worst, "runs passing": f"{planned - failing} of {planned}"}
-        complete = (runs["run"].nunique() if "run" in runs else len(runs)) == planned and planned > 0
-        verdicts.append(FAILS if not passing.all() else HOLDS if complete else INCONCLUSIVE)
-    used = runs["run"].nunique() if "run" in runs else len(runs)
-    return ClaimResult(expected, measured, combine(verdicts), text, "every run (worst run)", int(used))
+    return ClaimResult(expected, measured, combine(verdicts), text, "every run (range over runs)", used)
 
 
 def all_true(
@@ -202,8 +212,7 @@ def all_true(
     rows = select_rows(summary, where)
     measured, verdicts, used = {}, [], 0
     for label, group in groups_of(rows, list(by)):
-        planned = group["run"].nunique() if "run" in group else len(group)
-        runs = ok_runs(group)
+        planned, runs = runs_in(group), ok_runs(group)
         if metric not in runs:
             raise KeyError(metric)
         row_flags = runs[metric].astype(str).str.lower() == "true"

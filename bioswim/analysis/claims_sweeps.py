@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from bioswim.analysis.claims import ClaimResult, groups_of, judged, select_rows, selection_text
+from bioswim.analysis.claims import ClaimResult, groups_of, judged, runs_in, select_rows, selection_text
 from bioswim.analysis.statistics import (
     FAILS,
     HOLDS,
@@ -25,11 +25,6 @@ from bioswim.analysis.statistics import (
     ratio_interval,
 )
 from bioswim.analysis.tables import group_label, ok_runs
-
-
-def runs_in(rows: pd.DataFrame) -> int:
-    """How many runs the rows come from."""
-    return int(rows["run"].nunique()) if "run" in rows else len(rows)
 
 
 def seed_curves(rows: pd.DataFrame, metric: str, keys: list[str]):
@@ -199,7 +194,7 @@ def best_on_own_condition(summary: pd.DataFrame, value: str, trained: str, evalu
         }
         verdicts.append(verdict)
     expected = f"on each {evaluated}, the policy with {trained} equal to it has the highest {value}"
-    runs = int(table["run"].nunique())
+    runs = runs_in(table)
     return ClaimResult(
         expected, measured or "no finished runs", combine(verdicts), "own − best rival > 0", "difference of means", runs
     )
@@ -220,4 +215,4 @@ def downward_compatible(
         if len(harder) and len(reference):
             intervals[f"{trained}={policy:g}"] = ratio_interval(harder, reference)
     expected = f"on {evaluated}={easiest:g}, {value} of each {trained} > {easiest:g} / that of {trained}={easiest:g}"
-    return judged(expected, f"ratio of {value}", ">=", fraction, intervals, False, int(table["run"].nunique()))
+    return judged(expected, f"ratio of {value}", ">=", fraction, intervals, False, runs_in(table))

@@ -9,6 +9,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from bioswim.analysis.statistics import OPERATORS
 from bioswim.config import STUDIES_DIR
 from bioswim.errors import ConfigError
 
@@ -63,6 +64,9 @@ class Claim(Strict):
     def _paper_claims_are_quoted(self) -> Claim:
         if self.kind == "paper" and not self.paper.strip():
             raise ValueError(f"claim {self.id}: a paper claim quotes the paper (paper: ...); else kind: bioswim")
+        op = self.check.kwargs().get("op")
+        if op is not None and op not in OPERATORS:
+            raise ValueError(f"claim {self.id}: check.op {op!r}; allowed: {', '.join(OPERATORS)}")
         return self
 
 

@@ -155,6 +155,7 @@ def test_study_with_unknown_top_level_key(tmp_path: Path) -> None:
             ("    figure: Fig. 5\n    check:", "    figure: Fig. 5\n    tolerance: {value: 0.1}\n    check:"),
             ["claims.0.tolerance.reason", "required"],
         ),
+        (("      min_fraction: 1.0", "      min_fraction: 1.0\n      op: =>"), ["square_fastest", "check.op", ">=, >"]),
     ],
 )
 def test_study_with_a_bad_claim(tmp_path: Path, change: tuple[str, str], expected: list[str]) -> None:

@@ -145,8 +145,8 @@ def optimum_moves_with(
         }
         measured[f"seed={seed}"]["verdict"] = verdict
         verdicts.append(verdict)
-    if len(verdicts) == 1 and not deterministic:
-        verdicts = [INCONCLUSIVE if verdicts[0] == HOLDS else verdicts[0]]
+    if len(verdicts) == 1 and not deterministic:  # one seed of a study with randomness decides nothing
+        verdicts = [INCONCLUSIVE]
     expected = f"best {over} rises with {along}" + selection_text(where)
     verdict = combine(verdicts)
     return ClaimResult(expected, measured or "no finished runs", verdict, "rising", "optimum per seed", runs_in(rows))

@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 RESAMPLES = 2000  # bootstrap resamples of the runs
 CONFIDENCE = 0.95  # every interval is a 95% interval
@@ -62,6 +61,8 @@ def bootstrap_ci(values, confidence: float = CONFIDENCE, resamples: int = RESAMP
 
 def iqm(values: np.ndarray, axis: int = -1) -> np.ndarray:
     """The interquartile mean: the mean of the middle 50% of the values."""
+    from scipy import stats  # here, not at the top: study files import OPERATORS, and scipy.stats takes a second
+
     return stats.trim_mean(values, 0.25, axis=axis)
 
 
@@ -80,6 +81,8 @@ def resample(values: np.ndarray, seed: int) -> np.ndarray:
 
 def t_quantile(dof: float) -> float:
     """The two-sided 95% quantile of Student's t with dof degrees of freedom."""
+    from scipy import stats
+
     return float(stats.t.ppf(0.5 + CONFIDENCE / 2.0, dof))
 
 

@@ -286,3 +286,9 @@ def test_every_run_per_group_names_the_group_that_fails():
     result = claims.every_run(frame, ["s"], "<=", 30, by=["gait"])
     assert result.verdict == FAILS
     assert result.measured["s (gait=a)"]["verdict"] == HOLDS and result.measured["s (gait=b)"]["verdict"] == FAILS
+
+
+def test_a_group_with_no_finished_run_leaves_the_claim_inconclusive():
+    frame = runs([{"phi": 20, "x": v} for v in (0.97, 0.98, 0.99)] + [{"phi": 30, "x": None, "status": "missing"}])
+    result = claims.mean_over_seeds(frame, "x", ">=", 0.95, by=["phi"])
+    assert result.measured["phi=20"]["verdict"] == HOLDS and result.verdict == INCONCLUSIVE

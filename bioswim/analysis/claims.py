@@ -125,7 +125,7 @@ def judged(
 def run_means(summary: pd.DataFrame, metric: str, by, where, statistic) -> tuple[dict, int]:
     """Per group of `by` (of the rows of `where`): the interval of a per-run statistic of the metric; runs used."""
     intervals, used = {}, 0
-    for label, group in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+    for label, group in groups_of(select_rows(summary, where), list(by)):
         values = per_run(group, metric)
         used += len(values)
         intervals[label] = mean_interval(statistic(values)) if len(values) else "no finished runs"
@@ -247,7 +247,7 @@ def ratio_between(
     of different runs a ratio of means. A reference that is not positive makes the ratio meaningless: fails.
     """
     intervals, used = {}, 0
-    for label, rows in groups_of(ok_runs(summary), list(by)):
+    for label, rows in groups_of(summary, list(by)):
         top, bottom = per_run(select_rows(rows, numerator), metric), per_run(select_rows(rows, denominator), metric)
         if top.empty or bottom.empty:
             intervals[label] = "no finished runs"
@@ -279,7 +279,7 @@ def greater_than(
     A tie never passes a strict "more than".
     """
     intervals, used = {}, 0
-    for label, rows in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+    for label, rows in groups_of(select_rows(summary, where), list(by)):
         high, low = per_run(select_rows(rows, larger), metric), per_run(select_rows(rows, smaller), metric)
         if high.empty or low.empty:
             intervals[label] = "no finished runs"

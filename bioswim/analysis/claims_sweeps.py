@@ -52,7 +52,7 @@ def wins_at_fraction(
     """
     ((key, value),) = contender.items()
     intervals, used = {}, 0
-    for label, rows in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+    for label, rows in groups_of(select_rows(summary, where), list(by)):
         fractions = []
         for _, curve in seed_curves(rows, metric, [over, key]):
             wins = [
@@ -62,7 +62,7 @@ def wins_at_fraction(
             ]
             if wins:
                 fractions.append(float(np.mean(wins)))
-        used += runs_in(rows)
+        used += runs_in(ok_runs(rows))
         intervals[label] = mean_interval(fractions) if fractions else "no value of the sweep with a rival"
     expected = f"fraction of {over} values where {key}={value} has the highest {metric}{selection_text(where)}"
     return judged(
@@ -93,10 +93,10 @@ def interior_optimum(
     seed of a study that is not deterministic).
     """
     measured, verdicts, used = {}, [], 0
-    for label, rows in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+    for label, rows in groups_of(select_rows(summary, where), list(by)):
         optima = seed_optima(rows, metric, over)
         inside = sum(not edge for _, edge in optima)
-        used += runs_in(rows)
+        used += runs_in(ok_runs(rows))
         if not optima or (len(optima) == 1 and not deterministic):
             verdict = INCONCLUSIVE
         else:

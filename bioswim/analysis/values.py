@@ -9,13 +9,12 @@ import pandas as pd
 from bioswim.analysis.claims import groups_of, per_run, select_rows
 from bioswim.analysis.claims_sweeps import seed_optima
 from bioswim.analysis.statistics import mean_interval
-from bioswim.analysis.tables import ok_runs
 
 
 def best_of(summary: pd.DataFrame, metric: str, over: str, by: list[str], where: dict[str, Any] | None = None) -> dict:
     """Per group of `by`: each seed's value of `over` where the metric is highest, flagged at the sweep's edge."""
     measured = {}
-    for label, rows in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+    for label, rows in groups_of(select_rows(summary, where), list(by)):
         measured[label] = [f"{best:g}" + (" (edge)" if edge else "") for best, edge in seed_optima(rows, metric, over)]
     return measured
 
@@ -23,7 +22,7 @@ def best_of(summary: pd.DataFrame, metric: str, over: str, by: list[str], where:
 def mean_of(summary: pd.DataFrame, metric: str, by: list[str] = (), where: dict[str, Any] | None = None) -> dict:
     """Per group of `by`: the metric's mean over runs with its 95% interval."""
     measured = {}
-    for label, rows in groups_of(ok_runs(select_rows(summary, where)), list(by)):
+    for label, rows in groups_of(select_rows(summary, where), list(by)):
         values = per_run(rows, metric)
         measured[label] = mean_interval(values).as_dict() if len(values) else "no finished runs"
     return measured

@@ -7,7 +7,7 @@ A value of a robot, task or algo entry carries its tag in its YAML comment, afte
     lambda_gain: 0.46  # λ of eq. 3 (paper, Fig. 2; fitted: lmfit on the fin traces)
 
 The tags are `changed from the paper` (the paper gives another value), `fitted` (fitted to the paper's
-observations) and `chosen` (the paper gives none); the words after the tag are the reason.
+observations) and `chosen` (the paper gives none); the comment, with the words after the tag, is the reason.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ import yaml
 from bioswim.config import CONF_DIR
 
 TAGS = ("changed from the paper", "fitted", "chosen")  # in the order the report lists them
-TAG_PATTERN = re.compile(r"(?:^|[;(]\s*)(changed from the paper|fitted|chosen)\b:?\s*(.*)$")
+TAG_PATTERN = re.compile(r"(?:^|[;(]\s*)(changed from the paper|fitted|chosen)\b")
 LINE_PATTERN = re.compile(r"^(?P<indent> *)(?P<key>[A-Za-z_][A-Za-z0-9_]*):(?P<value>[^#]*?)\s*(?:#\s*(?P<note>.*))?$")
 GROUPS = ("robot", "task", "algo")
 
@@ -56,7 +56,7 @@ def entry_values(path: Path) -> list[tuple[str, str, str]]:
 
 
 def tag_of(note: str) -> tuple[str, str] | None:
-    """(tag, reason) of a value's comment, or None when it carries no tag."""
+    """(tag, reason: the whole comment) of a value's comment, or None when it carries no tag."""
     match = TAG_PATTERN.search(note)
     if match is None:
         return None

@@ -7,6 +7,8 @@ from typing import Any
 
 import pandas as pd
 
+from bioswim.config import import_target
+
 FIGURES = "figures"  # figures/ of a study folder (the report links them)
 VERDICT_WORDS = {"holds": "hold", "fails": "fail", "inconclusive": "inconclusive"}
 KIND_TITLES = {"paper": "The paper's claims", "bioswim": "bioswim's own checks (the paper does not make them)"}
@@ -14,8 +16,6 @@ KIND_TITLES = {"paper": "The paper's claims", "bioswim": "bioswim's own checks (
 
 def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None = None) -> str:
     """report.md: profile, what was run, claims, values, departures from the paper, tables, figures, provenance."""
-    from bioswim.config import import_target
-
     spec = outcome.spec
     lines = [f"# {spec.name}: {spec.description}", "", profile_banner(spec, plan["profile"]), ""]
     lines += [f"Paper: `{spec.paper}`, {spec.figure}. {outcome.counts_text()}.", ""]
@@ -25,9 +25,7 @@ def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None =
     for kind, title in KIND_TITLES.items():
         claims = [c for c in outcome.claims if c["kind"] == kind]
         if claims:
-            counts = outcome.verdict_counts(kind)
-            tally = ", ".join(f"{n} {VERDICT_WORDS[verdict]}" for verdict, n in counts.items())
-            lines += ["", f"## {title}: {tally}", "", *claims_table(claims)]
+            lines += ["", f"## {title}: {tally(claims, kind)}", "", *claims_table(claims)]
     if outcome.values:
         lines += ["", "## Values the paper reports (no claim)", "", *values_table(outcome.values)]
     lines += ["", *deviations_section(outcome.deviations)]
@@ -46,6 +44,14 @@ def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None =
             f"| {key} | {' '.join(value) if isinstance(value, list) else value} |" for key, value in record.items()
         ]
     return "\n".join(lines) + "\n"
+
+
+def tally(claims: list[dict[str, Any]], kind: str) -> str:
+    """'3 hold, 2 fail, 1 inconclusive' for the claims of a kind (paper or bioswim); '—' when there are none."""
+    verdicts = [c["verdict"] for c in claims if c["kind"] == kind]
+    if not verdicts:
+        return "—"
+    return ", ".join(f"{verdicts.count(v)} {word}" for v, word in VERDICT_WORDS.items())
 
 
 def profile_banner(spec, profile: str) -> str:

@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from bioswim.provenance import now
-from bioswim.report import VERDICT_WORDS, claims_table, deviations_section
+from bioswim.report import claims_table, deviations_section, tally
 from bioswim.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
 
 REPRODUCTION = "REPRODUCTION.md"
@@ -31,12 +31,9 @@ def figure_for(spec: StudySpec, paper_figure: str) -> str | None:
     return spec.figures[0].file if spec.figures else None
 
 
-def tally(results: list[dict[str, Any]], kind: str) -> str:
+def tally_of(results: list[dict[str, Any]], kind: str) -> str:
     """'3 hold, 2 fail, 1 inconclusive' for the claims of a kind over some studies' results."""
-    verdicts = [c["verdict"] for r in results for c in r["claims"] if c["kind"] == kind]
-    if not verdicts:
-        return "—"
-    return ", ".join(f"{verdicts.count(v)} {word}" for v, word in VERDICT_WORDS.items())
+    return tally([c for r in results for c in r["claims"]], kind)
 
 
 def title_of(profile: str) -> str:
@@ -62,7 +59,7 @@ def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Pa
     for paper in papers:
         rows = [r for r in results if r["spec"].paper == paper]
         names = ", ".join(f"`{r['spec'].name}`" for r in rows)
-        scores = f"{tally(rows, 'paper')} | {tally(rows, 'bioswim')}"
+        scores = f"{tally_of(rows, 'paper')} | {tally_of(rows, 'bioswim')}"
         lines.append(f"| `{paper}` | {PAPER_TITLES.get(paper, '')} | {names} | {scores} |")
     for paper in papers:
         lines += ["", f"## `{paper}`: {PAPER_TITLES.get(paper, '')}"]
@@ -88,6 +85,6 @@ def study_section(result: dict[str, Any], outputs: Path) -> list[str]:
     for kind in ("paper", "bioswim"):
         claims = [c for c in result["claims"] if c["kind"] == kind]
         if claims:
-            lines += ["", f"{'The paper' if kind == 'paper' else 'bioswim'}: {tally([result], kind)}", ""]
+            lines += ["", f"{'The paper' if kind == 'paper' else 'bioswim'}: {tally_of([result], kind)}", ""]
             lines += claims_table(claims, links)
     return lines

@@ -17,7 +17,7 @@ import yaml
 
 from bioswim.analysis.claims import ClaimResult, runs_in, select_rows
 from bioswim.analysis.figure_files import figure_mark, placeholder_figure
-from bioswim.analysis.statistics import FAILS, HOLDS, INCONCLUSIVE
+from bioswim.analysis.statistics import HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
 from bioswim.deviations import Deviation, study_deviations
 from bioswim.errors import ConfigError
@@ -69,14 +69,6 @@ class StudyOutcome:
         by_status = ", ".join(f"{n} {status}" for status, n in self.counts().items())
         return f"{len(self.runs())} runs ({by_status})"
 
-    def verdict_counts(self, kind: str) -> dict[str, int]:
-        """How many claims of a kind (paper or bioswim) hold, fail and are inconclusive."""
-        counts = {HOLDS: 0, FAILS: 0, INCONCLUSIVE: 0}
-        for claim in self.claims:
-            if claim["kind"] == kind:
-                counts[claim["verdict"]] += 1
-        return counts
-
     def all_ok(self) -> bool:
         """True when every planned run finished `ok`."""
         return bool((self.summary["status"] == "ok").all()) and not self.summary.empty
@@ -88,8 +80,17 @@ def column_names(keys: list[str]) -> dict[str, str]:
     return {k: (leaf if leaves.count(leaf) == 1 else k) for k, leaf in zip(keys, leaves, strict=True)}
 
 
+def read_results(study_dir: Path, plan: dict[str, Any]) -> dict[str, dict[str, Any] | None]:
+    """Each planned run's result.json (None where a run has none), read once for the summary and the commits."""
+    return {name: read_result(study_dir / "runs" / name) for name in plan["runs"]}
+
+
 def collect(
-    study_dir: Path, plan: dict[str, Any], rows_table: str | None = None, columns: dict[str, str] | None = None
+    study_dir: Path,
+    results: dict[str, dict[str, Any] | None],
+    keys: list[str],
+    rows_table: str | None = None,
+    columns: dict[str, str] | None = None,
 ) -> pd.DataFrame:
     """One row per planned run: swept keys, seed, status, final metrics (tidy; sorted by the swept keys).
 
@@ -97,14 +98,13 @@ def collect(
     batch it swept itself), each with the run's swept keys and metrics beside the table's columns.
     """
     rows = []
-    for name in plan["runs"]:
-        result = read_result(study_dir / "runs" / name)
+    for name, result in results.items():
         if result is None:
             params = {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in name.split(",") if "=" in item)}
             result = {"params": params, "status": "missing", "metrics": {}, "error": "no result.json"}
         rows.append({**result, "run": name})
     found = {k for row in rows for k in row.get("params", {})}
-    keys = [k for k in plan.get("keys", []) if k in found] + sorted(found - set(plan.get("keys", [])))
+    keys = [k for k in keys if k in found] + sorted(found - set(keys))
     names = {**column_names(keys), **(columns or {})}
     records = []
     for row in rows:
@@ -204,11 +204,10 @@ def measure_values(spec: StudySpec, summary: pd.DataFrame) -> list[dict[str, Any
     return values
 
 
-def run_commits(study_dir: Path, plan: dict[str, Any]) -> dict[str, list[str]]:
+def run_commits(results: dict[str, dict[str, Any] | None]) -> dict[str, list[str]]:
     """The finished runs of each code version (commit) that ran them; 'not recorded' for older records."""
     commits: dict[str, list[str]] = {}
-    for name in plan["runs"]:
-        result = read_result(study_dir / "runs" / name)
+    for name, result in results.items():
         if result is not None:
             commits.setdefault(result.get("git_commit") or "not recorded", []).append(name)
     return commits
@@ -224,7 +223,8 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     except (ValueError, KeyError, TypeError):
         raise ConfigError(f"{study_dir / PLAN}: not a bioswim sweep record") from None
     spec = load_study(study_dir / STUDY_COPY, name=name)
-    summary = collect(study_dir, plan, spec.summary_rows, spec.columns)
+    results = read_results(study_dir, plan)
+    summary = collect(study_dir, results, plan.get("keys", []), spec.summary_rows, spec.columns)
     write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
     write_atomic(study_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
@@ -239,7 +239,7 @@ def aggregate(study_dir: Path) -> StudyOutcome:
                 import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
             except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
                 placeholder_figure(path, f"not drawn: no finished run has {exc}")
-    outcome = StudyOutcome(spec, summary, claims, values, profile, study_deviations(spec), run_commits(study_dir, plan))
+    outcome = StudyOutcome(spec, summary, claims, values, profile, study_deviations(spec), run_commits(results))
     write_atomic(study_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome
 

@@ -115,19 +115,33 @@ def welch(a: np.ndarray, b: np.ndarray, scale_a: float = 1.0, scale_b: float = 1
     return se, dof
 
 
+def two_sample_interval(a: np.ndarray, b: np.ndarray, of_means, scales: tuple[float, float], statistic: str):
+    """of_means(mean(a), mean(b)) of two independent sets of runs, with its 95% interval.
+
+    A bootstrap of both sets from 5 runs each; below, Welch's t on scales[0]·mean(a) − scales[1]·mean(b), the
+    statistic's linearization (1, 1 for a difference; the delta method's slopes for a ratio).
+    """
+    estimate = float(of_means(a.mean(), b.mean()))
+    n = min(len(a), len(b))
+    if n >= BOOTSTRAP_MIN_RUNS:
+        low, high = percentile_interval(of_means(resample(a, 0).mean(axis=1), resample(b, 1).mean(axis=1)))
+        return Interval(estimate, low, high, n, "bootstrap", statistic)
+    if n < 2:
+        return Interval(estimate, estimate, estimate, n, "one run", statistic)
+    se, dof = welch(a, b, *scales)
+    half = t_quantile(dof) * se
+    return Interval(estimate, estimate - half, estimate + half, n, "t", statistic)
+
+
 def difference_interval(a, b) -> Interval:
     """mean(a) − mean(b) of two independent sets of runs, with its 95% interval (bootstrap or Welch's t)."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    estimate = float(a.mean() - b.mean())
-    n = min(len(a), len(b))
-    if n >= BOOTSTRAP_MIN_RUNS:
-        low, high = percentile_interval(resample(a, 0).mean(axis=1) - resample(b, 1).mean(axis=1))
-        return Interval(estimate, low, high, n, "bootstrap", "difference of means")
-    if n < 2:
-        return Interval(estimate, estimate, estimate, n, "one run", "difference of means")
-    se, dof = welch(a, b)
-    half = t_quantile(dof) * se
-    return Interval(estimate, estimate - half, estimate + half, n, "t", "difference of means")
+    return two_sample_interval(a, b, np.subtract, (1.0, 1.0), "difference of means")
+
+
+def ratio_of_means(top, bottom):
+    """Top / bottom, and −inf where a (resampled) reference is not positive: no fraction of it."""
+    return np.where(bottom > 0.0, top / np.where(bottom > 0.0, bottom, 1.0), -np.inf)
 
 
 def ratio_interval(a, b) -> Interval | None:
@@ -139,18 +153,8 @@ def ratio_interval(a, b) -> Interval | None:
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if not b.mean() > 0.0:
         return None
-    estimate = float(a.mean() / b.mean())
-    n = min(len(a), len(b))
-    if n >= BOOTSTRAP_MIN_RUNS:
-        top, bottom = resample(a, 0).mean(axis=1), resample(b, 1).mean(axis=1)
-        ratios = np.where(bottom > 0.0, top / np.where(bottom > 0.0, bottom, 1.0), -np.inf)  # no reference: no ratio
-        low, high = percentile_interval(ratios)
-        return Interval(estimate, low, high, n, "bootstrap", "ratio of means")
-    if n < 2:
-        return Interval(estimate, estimate, estimate, n, "one run", "ratio of means")
-    se, dof = welch(a, b, 1.0 / b.mean(), a.mean() / b.mean() ** 2)
-    half = t_quantile(dof) * se
-    return Interval(estimate, estimate - half, estimate + half, n, "t", "ratio of means")
+    slopes = (1.0 / b.mean(), a.mean() / b.mean() ** 2)
+    return two_sample_interval(a, b, ratio_of_means, slopes, "ratio of means")
 
 
 def decide(interval: Interval, op: str, threshold, exact: bool = False) -> str:

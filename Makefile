@@ -29,9 +29,10 @@ test: $(STAMP) ## install, then run the test suite (without the slow tests)
 test-slow: $(STAMP) ## run only the slow tests (paper-scale runs)
 	$(BIN)/python -m pytest -q -m slow
 
-lint: $(STAMP) ## ruff lint and format check
+lint: $(STAMP) ## ruff lint and format check, and the house rules (imports go downward, small modules: docs/ARCHITECTURE.md)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/python -m pytest -q -p no:cacheprovider tests/test_architecture.py
 
 format: $(STAMP) ## apply ruff's fixes and formatting
 	$(BIN)/ruff check --fix .

@@ -12,9 +12,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from bioswim.algos.sb3 import SB3Learner
 from bioswim.control.paddling import PaddlingGait
 from bioswim.learn.d3qn import D3QN
-from bioswim.learn.sb3_learner import SB3Learner
 from bioswim.robots.beaver import Beaver
 from bioswim.tasks.pitch_hold import PitchHold
 

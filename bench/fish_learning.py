@@ -20,8 +20,8 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecEnvWrapper
 
 import bioswim  # noqa: F401
+from bioswim.algos.sb3 import SB3Learner
 from bioswim.learn.droq import DroQ
-from bioswim.learn.sb3_learner import SB3Learner
 from bioswim.learn.vec_env import BatchedVecEnv
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.swim_speed import SwimSpeed
@@ -80,8 +80,6 @@ def main() -> None:
             learner = SB3Learner(
                 total_steps=steps,
                 eval_every_steps=5000,
-                reference="bioswim.control.waveform.compare_with_square_waves",
-                reference_options={"frequencies_hz": [1.4]},
             )
             return rate(lambda: learner.execute(SwimSpeed(FishODE(), **TASK), seed=0, run_dir=Path(tmp)), steps)
 

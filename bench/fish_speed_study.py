@@ -16,11 +16,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from bioswim.algos.open_loop import Waveform
 from bioswim.cli import main as bioswim_main
-from bioswim.control.waveform import Waveform
 from bioswim.robots.fish_ode import FishODE
 from bioswim.study import aggregate
-from bioswim.study_spec import list_studies, load_study
+from bioswim.sweep.study_spec import list_studies, load_study
 from bioswim.tasks.swim_speed import SwimSpeed
 
 

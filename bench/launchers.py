@@ -33,9 +33,9 @@ def launch_time(folder: Path, *overrides: str) -> float:
 
     As there, joblib's workers start while the jobs are validated.
     """
-    from bioswim.cli import launch_hydra, validated_plan
+    from bioswim.study_runner import StudyRunner, launch_hydra
 
-    plan = validated_plan(["study=fish_speed", *overrides, f"hydra.sweep.dir={folder}"], [])
+    plan = StudyRunner([]).plan(["study=fish_speed", *overrides, f"hydra.sweep.dir={folder}"])
     plan.write(["bench"])
     start = time.perf_counter()
     launch_hydra(plan.hydra_argv(), [])

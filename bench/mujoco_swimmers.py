@@ -11,7 +11,7 @@ import time
 import mujoco
 import numpy as np
 
-from bioswim.learn.cpg_search import CPGSearch
+from bioswim.algos.cpg_search import CPGSearch
 from bioswim.robots.fish_mujoco import FishMujoco
 from bioswim.robots.ubot import UBot
 from bioswim.tasks.swim_speed import SwimSpeed

@@ -1,6 +1,6 @@
 """Typed validation of a run's composed config, before anything is built or written.
 
-Each component config (robot, task, algo) names its class with `_target_`; the class's keyword signature,
+Each component config (robot, task, algo, evaluate) names its class with `_target_`; the class's keyword signature,
 with pydantic `Field` constraints in its annotations, is the schema: one source of truth for names, types,
 ranges and defaults. `build_component` then calls the class with the validated values, as Hydra's
 `instantiate(..., _convert_="all")` would, without the config merges that cost it about 10 ms a run.
@@ -20,7 +20,8 @@ from pydantic import BaseModel, ConfigDict, ValidationError, create_model
 
 from bioswim.errors import ConfigError
 
-COMPONENTS = ("robot", "task", "algo")
+COMPONENTS = ("robot", "task", "algo", "evaluate")
+OPTIONAL = {"evaluate"}  # a component a run may go without (conf/evaluate/none.yaml: no reference)
 # constructor arguments that bioswim passes itself rather than reading from the config
 INJECTED = {"robot"}
 
@@ -117,8 +118,12 @@ def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
     seed = container.get("seed")
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise ConfigError(f"seed={seed!r}: expected a non-negative integer")
-    params = {section: validate_component(section, container.get(section)) for section in COMPONENTS}
-    for section in COMPONENTS:
+    params = {
+        section: None if section in OPTIONAL and not container.get(section) else validate_component(section, node)
+        for section in COMPONENTS
+        for node in [container.get(section)]
+    }
+    for section in (s for s in COMPONENTS if params[s] is not None):
         check = getattr(import_target(container[section]["_target_"]), "check_config", None)
         if check is not None:
             try:

@@ -12,6 +12,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from bioswim.errors import ConfigError
+from bioswim.evaluate.episodes import run_episode
 from bioswim.records import CONFIG
 from bioswim.run import build_components
 from bioswim.tasks.fish_drawing import FishDrawing
@@ -67,13 +68,13 @@ def render_run(run_dir: Path, out: Path, height: int = 160, width: int = 480, fp
     if not (run_dir / CONFIG).is_file():
         raise ConfigError(f"{run_dir}: not a run folder (no {CONFIG}); give a folder under <study>/runs/")
     cfg = OmegaConf.load(run_dir / CONFIG)
-    _, task, algo = build_components(cfg)
+    _, task, algo, _ = build_components(cfg)
     if not hasattr(algo, "load_policy"):
         raise ConfigError(f"{run_dir}: algo {cfg.algo._target_} has no policy to replay")
     every = max(1, round(1.0 / (fps * task.control_dt_s)))
     grabber = FrameGrabber(task.robot, every, height, width)
     try:
-        task.evaluate_policy(algo.load_policy(task, run_dir), on_step=grabber)
+        run_episode(task, algo.load_policy(task, run_dir), on_step=grabber)
     finally:
         grabber.close()
     import imageio.v3 as iio

@@ -7,7 +7,7 @@ from typing import Any
 
 from bioswim.provenance import now
 from bioswim.report import claims_table, deviations_section, tally
-from bioswim.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
+from bioswim.sweep.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
 
 REPRODUCTION = "REPRODUCTION.md"
 # the four papers (../shared/seeds/): file → title (the hexapod paper's text has none: its subject stands in)

@@ -7,6 +7,7 @@ with the job's composed config. A failing run does not end the sweep: its `resul
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 import random
@@ -36,7 +37,7 @@ from bioswim.records import (
     write_series,
 )
 from bioswim.robots.divergence import Diverged
-from bioswim.study_spec import hydra_value
+from bioswim.sweep.study_spec import hydra_value
 
 
 def seed_everything(seed: int) -> None:
@@ -119,23 +120,29 @@ def execute_run(cfg: DictConfig) -> str:
     return record["status"]
 
 
-def build_components(cfg: DictConfig) -> tuple[Any, Any, Any]:
-    """Validate the config and build robot, task and algo from their `_target_` and validated values."""
+def build_components(cfg: DictConfig) -> tuple[Any, Any, Any, Any]:
+    """Validate the config and build robot, task, algo and evaluation (None without one) from their `_target_`."""
     params = validate_run_config(cfg)  # so that types are the schema's (and containers plain lists and dicts)
     robot = build_component(cfg.robot._target_, params["robot"])
     task = build_component(cfg.task._target_, params["task"], robot=robot)
     algo = build_component(cfg.algo._target_, params["algo"])
-    return robot, task, algo
+    evaluation = None if params["evaluate"] is None else build_component(cfg.evaluate._target_, params["evaluate"])
+    return robot, task, algo, evaluation
 
 
-def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
-    """Seed, build robot, task and algo, and let the algo act on the task: its metrics and tables.
+def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, Any], dict[str, dict[str, np.ndarray]]]:
+    """Seed, build, let the algo act on the task, then measure it against the study's reference: metrics, tables.
 
     The tables are the run's time series by file name: `metrics` is written to metrics.csv, any other NAME
-    to NAME.csv beside it.
+    to NAME.csv beside it. The reference (`evaluate`) gets a copy of the task as built, before the algo ran.
     """
     for section in ("robot", "task", "algo"):
         import_target(cfg[section]["_target_"])  # import first, so torch (if used) is seeded below
     seed_everything(int(cfg.seed))
-    _, task, algo = build_components(cfg)
-    return algo.execute(task, seed=int(cfg.seed), run_dir=run_dir)
+    _, task, algo, evaluation = build_components(cfg)
+    reference_task = copy.deepcopy(task) if evaluation is not None else None
+    metrics, tables = algo.execute(task, seed=int(cfg.seed), run_dir=run_dir)
+    if evaluation is not None:
+        comparison, references = evaluation(reference_task, metrics, lambda: algo.load_policy(reference_task, run_dir))
+        metrics, tables = {**metrics, **comparison}, {**tables, **references}
+    return metrics, tables

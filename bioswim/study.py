@@ -24,7 +24,7 @@ from bioswim.errors import ConfigError
 from bioswim.provenance import PROVENANCE
 from bioswim.records import PLAN, STUDY_COPY, json_safe, read_result, write_atomic
 from bioswim.report import FIGURES, render_report
-from bioswim.study_spec import StudySpec, load_study
+from bioswim.sweep.study_spec import StudySpec, load_study
 
 SUMMARY = "summary.csv"
 CLAIMS = "claims.json"

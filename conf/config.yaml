@@ -1,9 +1,10 @@
-# The root of every run's config. `bioswim run study=NAME` selects robot, task and algo from the study file,
+# The root of every run's config. `bioswim run study=NAME` selects robot, task, algo and evaluate from the study file,
 # sets its fixed overrides and sweep, and hands the rest to Hydra; any key here can be overridden.
 defaults:
   - robot: fish_ode
   - task: swim_speed
   - algo: waveform
+  - evaluate: none
   - profile: full
   - override hydra/sweeper: bioswim
   - override hydra/launcher: local

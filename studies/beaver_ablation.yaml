@@ -1,12 +1,13 @@
 # Seed 000's algorithm taken apart on the alternate gait: plain DQN, double only, dueling only and D3QN, each
 # 5 seeds. Which of the two ideas matters for holding the beaver's pitch within ±1°?
-# Full profile on this machine (2 cores): about 10 minutes (20 runs of 10k env steps).
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 9-11
 description: DQN, double DQN, dueling DQN and D3QN holding the alternate gait's pitch
+runtime: about 10 minutes (20 runs of 10k env steps)
 robot: beaver
 task: pitch_hold_alternate
 algo: d3qn
+evaluate: plain_gait
 sweep:
   algo.hyperparameters.double: [false, true]
   algo.policy_kwargs.dueling: [false, true]

@@ -3,18 +3,17 @@
 # gait (the paper's comparison, Fig. 11) and the best constant loop (does learning add more than a trim?).
 # The paper: without RL the pitch spans [−3°, 16°] (synchronous) and [−1°, 16°] (alternate); with RL it stays
 # within ±6° and ±1° after about 30 steps; the alternate gait learns better.
-# Full profile on this machine (2 cores): about 5 minutes (10 runs of 10k env steps, ≈ 30 s each).
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 8-11
 description: D3QN holds the beaver's pitch while it paddles, against the plain gait and the best constant loop
+runtime: about 5 minutes (10 runs of 10k env steps, ≈ 30 s each)
 robot: beaver
 task: pitch_hold_sync
 algo: d3qn
+evaluate: gait_and_trim
 # each run learns, then tests its policy, the plain gait and every constant loop on the same task: its
 # `controllers` table gives one summary row per controller (gait_only, best_constant, learned)
 summary_rows: controllers
-overrides:
-  algo.reference: bioswim.control.pitch_baselines.compare_with_baselines
 sweep:
   task: [pitch_hold_sync, pitch_hold_alternate]
 seeds: [0, 1, 2, 3, 4]  # 5 seeds: a bootstrap interval over them

@@ -1,18 +1,14 @@
 # Seed 001, Fig. 5 (red circle) and 6b: DrQ-v2 from pixels, the simulator's top view (Fig. 4) at 84 × 84,
-# 3 stacked frames. The paper: it learns near the optimum. `full` is the paper's network, sized for a GPU
-# (about 0.5 updates/s on this CPU: days); `profile=cpu` is the reduced encoder of algo=drqv2_cpu, with
-# which the claim is checked on this machine: 63-68 minutes a seed on one core (50k env steps), 3 seeds.
-# Measured (cpu profile, outputs of 3 seeds): speed ratio to the best square wave 0.25 [0.016, 0.41] (mean
-# [95% bootstrap interval]; seeds 0.41, 0.016, 0.33): seed 0 learned a bang-bang wave at 0.14 Hz, seed 1 holds
-# one command (no swimming), seed 2 oscillates at 1.73 Hz (best square wave: 1.4 Hz), bang-bang 68% of the
-# time. The claim (≥ 0.7) fails; the mean return is still rising at 50k steps. In these 20-ms steps DroQ
-# also learns no steady oscillation within its budget (studies/fish_droq.yaml: its probes).
+# 3 stacked frames. The paper: it learns near the optimum. `full` is the paper's network, sized for a GPU;
+# `profile=cpu` is the reduced encoder of algo=drqv2_cpu. docs/studies/fish_drqv2.md: what earlier runs measured.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 5, 6b
 description: DrQ-v2 from pixels of the simulator's drawing swims near the best square wave
+runtime: "days a run (the paper's network, for a GPU); the cpu profile 63-68 minutes a seed on one core"
 robot: fish_ode
 task: swim_speed
 algo: drqv2
+evaluate: square_waves
 overrides:
   task.observation: pixels  # the simulator's top view, drawn with numpy
   task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
@@ -20,7 +16,7 @@ overrides:
 sweep:
   algo: [drqv2]
   task.amplitude_deg: [60]
-seeds: [0, 1, 2]  # 3, not 5: a run takes 15-30 minutes (DroQ) or an hour (DrQ-v2 cpu) here; t-intervals
+seeds: [0, 1, 2]  # 3, not 5: a cpu run takes an hour (see runtime); t-intervals over 3 seeds
 profiles:
   cpu:
     description: the reduced encoder sized for a 2-core CPU (algo=drqv2_cpu)
@@ -40,7 +36,7 @@ profiles:
       algo.hyperparameters.buffer_size: 1000
       algo.policy_kwargs.channels: 8
       algo.policy_kwargs.hidden_dim: 32
-      algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
+      evaluate.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: speed_ratio
     text: DrQ-v2 from pixels swims near the best square wave's speed, within 10%

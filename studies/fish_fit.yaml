@@ -1,10 +1,10 @@
 # Seed 001, Fig. 2: system identification. Fin traces at φc ∈ {20°, 40°, 50°} × f ∈ [0.2, 1.2] Hz, a thrust
 # table and a drag table are synthesized from known parameters with noise, then fitted back as `bioswim fit`
 # does (λ quasi-static, then Ω, Δ, ω0, ξ, λ by lmfit; Ct by ridge regression; Cd by a quadratic fit).
-# Full profile on this machine: about 10 s a seed, 5 seeds.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 2
 description: Fit the fish model to synthesized recordings and recover its parameters
+runtime: about 10 s a seed, 5 seeds
 robot: fish_ode
 task: swim_speed
 algo: fit_recovery

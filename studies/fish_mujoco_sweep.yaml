@@ -3,10 +3,10 @@
 # The paper: the square wave is the most effective, and a best frequency exists, explained by the fin's
 # elasticity; so a second sweep moves the compliant joint's stiffness and follows the best frequency.
 # Each run is one stiffness: its 3 waveforms × 24 frequencies go through mujoco.rollout as one batch.
-# Full profile on this machine (2 cores): about 12 s (5 runs × 72 swims of 20 s).
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 8
 description: Square, sine and triangle commands × frequency on the MuJoCo fish, and the fin's stiffness swept
+runtime: about 12 s (5 runs × 72 swims of 20 s)
 robot: fish_mujoco
 task: swim_speed
 algo: waveform_sweep

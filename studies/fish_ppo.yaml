@@ -1,13 +1,14 @@
 # Seed 001, Fig. 6a and 12: PPO on the true state [x, x', α, α'] with φc ∈ [−60°, 60°]. The paper: learning
 # converges to bang-bang (square-wave) control at the best frequency. Each run compares its best evaluated
 # episode with square waves on the same task (same episode, same measurement).
-# Full profile on this machine (2 cores): about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 6a, 12
 description: PPO on the true state learns bang-bang control at the best square-wave frequency
+runtime: about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes
 robot: fish_ode
 task: swim_speed
 algo: ppo
+evaluate: square_waves
 overrides:
   task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
   task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half
@@ -23,7 +24,7 @@ profiles:
       algo.total_steps: 4096
       algo.eval_every_steps: 2048
       algo.hyperparameters.n_steps: 1024
-      algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
+      evaluate.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: speed_ratio
     text: The learned gait swims at the best square wave's speed (the optimal policy), within 5%

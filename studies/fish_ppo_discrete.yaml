@@ -1,13 +1,14 @@
 # Seed 001, Fig. 11 and 12: PPO choosing among φc ∈ {−40°, 0, 40°}. The paper: PPO finds the square wave
 # near the best frequency, limited by the coarse sampling interval. Each run compares its best evaluated
 # episode with square waves on the same task (same episode, same measurement).
-# Full profile on this machine (2 cores): about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 11, 12
 description: Discrete PPO (φc ∈ {−Φ, 0, Φ}, Φ = 40°) finds the square wave near the best frequency
+runtime: about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes
 robot: fish_ode
 task: swim_speed_discrete
 algo: ppo_discrete
+evaluate: square_waves
 overrides:
   task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
   task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half
@@ -23,7 +24,7 @@ profiles:
       algo.total_steps: 4096
       algo.eval_every_steps: 2048
       algo.hyperparameters.n_steps: 1024
-      algo.reference_options.frequencies_hz: [0.5, 1.4, 3.0]
+      evaluate.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: bang_bang
     text: The learned command is a square wave, at ±Φ in ≥ 94% of the steps

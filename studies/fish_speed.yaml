@@ -4,6 +4,7 @@
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 5
 description: Square, sine and triangle servo commands × frequency × amplitude on the fish ODE
+runtime: about 7 s (312 runs)
 robot: fish_ode
 task: swim_speed
 algo: waveform

@@ -1,9 +1,9 @@
 # Seed 002, in water: PID depth control dives the hexapod to 0.5 m, holds, then surfaces to 0.1 m. The paper:
 # a linear descent at ≈ 0.06 m/s, the hold within ±0.02 m.
-# Full profile on this machine: about 2.5 s for the whole process (the mission itself 0.07 s).
 paper: 002_c1c7387fa6a9a991.txt
 figure: Fig. 10
 description: PID depth profile (dive to 0.5 m, hold, surface to 0.1 m)
+runtime: about 2.5 s for the whole process (the mission itself 0.07 s)
 robot: hexapod_water
 task: underwater_mission
 algo: pid_depth

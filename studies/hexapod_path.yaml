@@ -1,10 +1,10 @@
 # Seed 002, in water: the hexapod follows a sigmoid path in the horizontal plane with LOS guidance (circle of
 # acceptance R = 0.13 m) and PID on yaw and surge, depth held. The paper: tracking errors 0.030 / 0.110 /
 # 0.060 m and heading errors 4.2° / 3.4° / 3.7° at A (1.00, 0.13), B (1.50, 0.89), C (1.80, 1.22).
-# Full profile on this machine: about 3 s for the whole process (the mission itself 0.06 s).
 paper: 002_c1c7387fa6a9a991.txt
 figure: Fig. 9, Table 2
 description: LOS guidance and PID along the sigmoid path, errors at A, B and C beside the paper's
+runtime: about 3 s for the whole process (the mission itself 0.06 s)
 robot: hexapod_water
 task: underwater_mission
 algo: los_pid_path

@@ -3,15 +3,18 @@
 # (3 terrain seeds each). The paper's table: each policy is best on its own terrain, and rugged-trained
 # policies stay competent on flatter ground. Hydra has no job dependencies, so each training run walks its
 # policy on all terrains (its cross_eval table) and the study pivots the rows.
-# Full profile on this machine (2 cores): 20 runs (4 terrains × 5 seeds) of 200k env steps, about 50 minutes
-# with hydra/launcher=joblib (2 runs at a time; ≈ 5 minutes a run); the cluster profile is the paper-scale budget.
 paper: 002_c1c7387fa6a9a991.txt
 figure: Table 1
 description: PPO gaits on four terrains and the policy × terrain distance table
+runtime: 20 runs of 200k env steps, about 50 minutes with hydra/launcher=joblib (≈ 5 minutes a run, 2 at a time)
 robot: hexapod
 task: terrain_walk
-algo: ppo_terrain
+algo: ppo
+evaluate: terrains
 summary_rows: cross_eval
+overrides:
+  algo.total_steps: 200000  # chosen: the paper gives no budget; sized for a 2-core machine (the cluster profile: 2M)
+  algo.eval_every_steps: 20000  # evaluate the deterministic policy every this many env steps
 sweep:
   robot: [hexapod, hexapod_rugged_0_5h, hexapod_rugged_1h, hexapod_rugged_1_5h]
 seeds: [0, 1, 2, 3, 4]  # 5 training seeds: a bootstrap interval over them
@@ -25,7 +28,7 @@ profiles:
       algo.total_steps: 1024
       algo.eval_every_steps: 512
       algo.hyperparameters.n_steps: 512
-      algo.reference_options.episodes: 1
+      evaluate.episodes: 1
   cluster:
     description: the paper-scale budget (2M env steps a terrain, 3 seeds) for a Slurm or Ray launcher
     seeds: [0, 1, 2]

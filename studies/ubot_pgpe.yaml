@@ -1,10 +1,10 @@
 # Seed 003, Fig. 5-7: PGPE learns the Matsuoka CPG of the µBot, for two caudal fins, five repeats each from
 # different initial CPGs. The paper: about 15 episodes to converge, µBot-1 ≈ 25 mm/s and µBot-2 ≈ 21 mm/s at
 # ≈ 3.9 Hz, a backward travelling wave, τ* converging most consistently, the ω* terms the least.
-# Full profile on this machine (2 cores): about 2 minutes for the 10 runs (8-40 episodes each, 0.3 s an episode).
 paper: 003_5119046a8cc17f2c.txt
 figure: Fig. 5-7
 description: PGPE learns a Matsuoka CPG gait for the µBot with a rectangular and an inclined caudal fin
+runtime: about 2 minutes for the 10 runs (8-40 episodes each, 0.3 s an episode)
 robot: ubot_rect
 task: ubot_swim
 algo: pgpe

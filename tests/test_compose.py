@@ -4,7 +4,7 @@ import pytest
 from hydra import compose
 from omegaconf import OmegaConf
 
-from bioswim.compose import JobComposer
+from bioswim.sweep.compose import JobComposer
 
 JOBS = [
     ["study=fish_speed", "algo.frequency_hz=2.5", "seed=3"],

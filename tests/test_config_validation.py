@@ -1,4 +1,4 @@
-"""Properties of the typed config validation (bioswim.config) and of the study-file validation (bioswim.study_spec)."""
+"""Properties of the typed config validation (bioswim.config) and of the study-file validation (sweep.study_spec)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,6 @@ from typing import Any
 
 import pytest
 import yaml
-from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
@@ -26,7 +25,8 @@ from bioswim.config import (
     validate_run_config,
 )
 from bioswim.errors import ConfigError
-from bioswim.study_spec import StudySpec, load_study
+from bioswim.sweep.hydra_private import BasicSweeper
+from bioswim.sweep.study_spec import StudySpec, load_study
 
 SETTINGS = settings(max_examples=50, deadline=None)
 
@@ -225,7 +225,8 @@ def test_a_node_without_target_is_rejected(bad: Any) -> None:
 
 def test_the_default_config_validates() -> None:
     params = validate_run_config(base_config())
-    assert params == {section: {k: v for k, v in n.items() if k != "_target_"} for section, n in CONF.items()}
+    expected = {section: {k: v for k, v in n.items() if k != "_target_"} for section, n in CONF.items()}
+    assert params == {**expected, "evaluate": None}  # conf/evaluate/none.yaml: no reference
 
 
 @SETTINGS

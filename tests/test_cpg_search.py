@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
+from bioswim.algos.cpg_search import CPGSearch, parameter_names
 from bioswim.cli import main
-from bioswim.learn.cpg_search import CPGSearch, parameter_names
+from bioswim.evaluate.episodes import run_episode
 from bioswim.robots.ubot import UBot
 from bioswim.tasks.ubot_swim import UBotSwim
 
@@ -50,7 +51,7 @@ def test_the_batched_swim_equals_the_stepped_swim():
     voltages = search().normalized_voltages(task, np.array([VECTOR]))[0]
     (batch,), (batch_series,) = task.evaluate_open_loop_batch(voltages[None])
     commands = iter(voltages)
-    stepped, stepped_series = task.evaluate_policy(lambda observation: next(commands))
+    stepped, stepped_series = run_episode(task, lambda observation: next(commands))
     for name, value in batch.items():
         assert stepped[name] == pytest.approx(value, rel=1e-9, abs=1e-12), name
     np.testing.assert_allclose(batch_series["head_x_m"], stepped_series["head_x_m"], rtol=1e-9, atol=1e-15)

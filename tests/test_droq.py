@@ -6,8 +6,9 @@ import torch
 from torch import nn
 
 import bioswim  # noqa: F401
+from bioswim.algos.sb3 import SB3Learner
+from bioswim.evaluate.episodes import run_episode
 from bioswim.learn.droq import DroQ, FeatureDropout
-from bioswim.learn.sb3_learner import SB3Learner
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.swim_speed import SwimSpeed
 
@@ -82,7 +83,7 @@ def test_droq_learns_to_swim_faster_than_a_random_policy(tmp_path):
     task = fish_task()
     rng = np.random.default_rng(0)
     random_return = np.mean(
-        [task.evaluate_policy(lambda o: rng.uniform(-1, 1, (1,)))[0]["episode_return"] for _ in range(5)]
+        [run_episode(task, lambda o: rng.uniform(-1, 1, (1,)))[0]["episode_return"] for _ in range(5)]
     )
     learner = SB3Learner(
         algorithm="bioswim.learn.droq.DroQ",
@@ -90,8 +91,6 @@ def test_droq_learns_to_swim_faster_than_a_random_policy(tmp_path):
         eval_every_steps=250,
         hyperparameters={"gradient_steps": 20, "learning_starts": 100},
         policy_kwargs={"dropout_rate": 0.05},
-        reference="bioswim.control.waveform.compare_with_square_waves",
-        reference_options={"frequencies_hz": [1.4]},
         normalize_observations=True,
         normalize_rewards=True,
     )

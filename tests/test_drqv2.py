@@ -3,14 +3,16 @@
 import numpy as np
 import pytest
 import torch
+from hydra import compose
 from omegaconf import OmegaConf
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import bioswim  # noqa: F401
-from bioswim.config import CONF_DIR
-from bioswim.learn.drqv2 import DrQv2, FrameStackPolicy, make_drqv2_env, noisy_action, random_shift
-from bioswim.learn.sb3_learner import SB3Learner
+from bioswim.algos.sb3 import SB3Learner
+from bioswim.evaluate.episodes import run_episode
+from bioswim.learn.drqv2 import DrQv2, make_drqv2_env, noisy_action, random_shift
+from bioswim.learn.frame_stack import FrameStackPolicy
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.swim_speed import SwimSpeed
 
@@ -185,7 +187,7 @@ def test_smoke_learn_on_the_fish_pixel_env_and_evaluate_on_single_frames():
     assert env.observation_space.shape == (9, 32, 32)
     model.learn(total_timesteps=300)
     assert model._n_updates == 100  # one update every 2 env steps after the first 100
-    metrics, _ = pixel_task(32).evaluate_policy(FrameStackPolicy(model))
+    metrics, _ = run_episode(pixel_task(32), FrameStackPolicy(model))
     assert np.isfinite(metrics["episode_return"])
 
 
@@ -195,8 +197,8 @@ def test_non_image_observations_are_refused():
 
 
 @pytest.mark.parametrize(("name", "features"), [("drqv2", 32 * 35 * 35), ("drqv2_cpu", 32 * 16 * 16)])
-def test_configs_are_accepted_and_build_their_network(name, features):
-    algo = OmegaConf.to_container(OmegaConf.load(CONF_DIR / "algo" / f"{name}.yaml"))
+def test_configs_are_accepted_and_build_their_network(hydra_conf, name, features):
+    algo = OmegaConf.to_container(compose("config", overrides=[f"algo={name}"]).algo, resolve=True)
     SB3Learner.check_config(algo, {})
     settings = {**algo["hyperparameters"], "buffer_size": 10}
     model = drqv2(84, algo["policy_kwargs"], **settings)

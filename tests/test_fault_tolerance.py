@@ -126,7 +126,7 @@ def test_forked_local_workers_give_the_sequential_summary_and_a_failure_stays_a_
     assert main(["run", *common, "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path / 'forked'}"]) == 0
     expected = (tmp_path / "sequential" / "summary.csv").read_bytes()
     assert (tmp_path / "forked" / "summary.csv").read_bytes() == expected
-    import bioswim.control.waveform as waveform
+    import bioswim.algos.open_loop as waveform
 
     real = waveform.Waveform.execute
 

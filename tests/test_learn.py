@@ -7,8 +7,9 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import bioswim  # noqa: F401
-from bioswim.control.waveform import compare_to_square_sweep
-from bioswim.learn.sb3_learner import SB3Learner, load_model
+from bioswim.algos.sb3 import SB3Learner, load_model
+from bioswim.evaluate.episodes import run_episode
+from bioswim.evaluate.references import compare_to_square_sweep
 from bioswim.learn.vec_env import BatchedVecEnv
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.gait_metrics import dominant_frequency
@@ -79,7 +80,7 @@ def test_comparison_with_the_square_sweep():
 
 def random_policy_return(task: SwimSpeed, episodes: int = 5) -> float:
     rng = np.random.default_rng(0)
-    returns = [task.evaluate_policy(lambda obs: rng.uniform(-1, 1, (1,)))[0]["episode_return"] for _ in range(episodes)]
+    returns = [run_episode(task, lambda obs: rng.uniform(-1, 1, (1,)))[0]["episode_return"] for _ in range(episodes)]
     return float(np.mean(returns))
 
 
@@ -90,12 +91,10 @@ def test_ppo_learns_to_swim_faster_than_a_random_policy_and_reloads(tmp_path):
         eval_every_steps=4096,
         n_envs=4,
         hyperparameters={"n_steps": 512},
-        reference="bioswim.control.waveform.compare_with_square_waves",
-        reference_options={"frequencies_hz": [0.5, 1.4, 3.0]},
     )
     metrics, tables = learner.execute(task, seed=0, run_dir=tmp_path)
     assert metrics["episode_return"] > random_policy_return(fish_task(episode_s=8.0, transient_s=4.0)) + 5.0
-    assert list(tables) == ["metrics", "episode", "training", "training_episodes", "reference"]
+    assert list(tables) == ["metrics", "episode", "training", "training_episodes"]
     assert tables["metrics"]["env_steps"][-1] >= 20_480
     training, episodes = tables["training"], tables["training_episodes"]
     assert len(training["reward"]) == 20_480 // 4  # every step of the first of the 4 envs
@@ -141,12 +140,10 @@ def test_normalized_run_replays_its_best_episode_from_the_saved_files(tmp_path):
         total_steps=2048,
         eval_every_steps=1024,
         hyperparameters={"n_steps": 512},
-        reference="bioswim.control.waveform.compare_with_square_waves",
-        reference_options={"frequencies_hz": [1.4]},
         normalize_observations=True,
         normalize_rewards=True,
     )
     _, tables = learner.execute(task, seed=0, run_dir=tmp_path)
     assert (tmp_path / "vecnormalize.pkl").is_file()
-    _, replay = fish_task().evaluate_policy(learner.load_policy(fish_task(), tmp_path))
+    _, replay = run_episode(fish_task(), learner.load_policy(fish_task(), tmp_path))
     np.testing.assert_array_equal(replay["command_deg"], tables["episode"]["command_deg"])

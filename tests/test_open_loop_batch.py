@@ -4,8 +4,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from bioswim.algos.open_loop import Waveform, WaveformSweep
 from bioswim.cli import main
-from bioswim.control.waveform import Waveform, WaveformSweep
 from bioswim.records import write_series
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.gait_metrics import fundamental, is_backward_travelling_wave, phase_lags

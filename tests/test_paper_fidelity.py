@@ -8,7 +8,7 @@ import yaml
 
 from bioswim.config import CONF_DIR
 from bioswim.deviations import entry_values, study_deviations, tag_of
-from bioswim.study_spec import list_studies, load_study
+from bioswim.sweep.study_spec import list_studies, load_study
 
 SEEDS = Path(__file__).resolve().parents[2] / "shared" / "seeds"
 STUDIES = sorted(list_studies())

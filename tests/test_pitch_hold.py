@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
+from bioswim.algos.open_loop import ConstantAction, GaitOnly
 from bioswim.control.paddling import PaddlingGait
-from bioswim.control.pitch_baselines import ConstantAction, GaitOnly, compare_with_baselines
+from bioswim.evaluate.episodes import run_episode
+from bioswim.evaluate.references import GaitAndTrim
 from bioswim.robots.beaver import Beaver
 from bioswim.tasks.pitch_hold import HISTORY, PitchHold, steps_to_stable
 
@@ -94,9 +96,9 @@ def test_steps_to_stable():
 
 def test_action_loops_shift_the_pitch_and_the_plain_gait_is_none():
     env = task("alternate", episode_steps=40)
-    plain, _ = env.evaluate_policy(lambda observation: None)
-    low, _ = env.evaluate_policy(lambda observation: 0)
-    high, _ = env.evaluate_policy(lambda observation: 9)
+    plain, _ = run_episode(env, lambda observation: None)
+    low, _ = run_episode(env, lambda observation: 0)
+    high, _ = run_episode(env, lambda observation: 9)
     assert low["pitch_max_deg"] > plain["pitch_max_deg"] > high["pitch_max_deg"]  # the loops have authority
     assert plain["mean_forward_speed"] > 0
 
@@ -109,7 +111,7 @@ def test_baselines_report_the_plain_gait_and_the_best_constant_loop(tmp_path):
     assert best["in_band_fraction"] == max(tables["metrics"]["in_band_fraction"])
     replay = ConstantAction().load_policy(env, tmp_path)
     assert replay(None) == best["action"]
-    comparison, references = compare_with_baselines(env, plain)
+    comparison, references = GaitAndTrim()(env, plain, make_policy=lambda: replay)
     assert list(references["controllers"]["controller"]) == ["gait_only", "best_constant", "learned"]
     assert comparison["pitch_range_ratio_to_gait"] == pytest.approx(1.0)  # the plain gait against itself
     assert comparison["best_constant_action"] == best["action"]

@@ -2,7 +2,7 @@
 
 from bioswim.cli import main
 from bioswim.reproduction import PAPER_TITLES
-from bioswim.study_spec import list_studies, load_study
+from bioswim.sweep.study_spec import list_studies, load_study
 
 
 def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, capsys):

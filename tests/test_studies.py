@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 
 from bioswim.cli import main
-from bioswim.plan import plan_sweep
-from bioswim.study_spec import list_studies, load_study
+from bioswim.sweep.plan import plan_sweep
+from bioswim.sweep.study_spec import list_studies, load_study
 
 STUDIES = sorted(list_studies())
 REQUIRED_CLAIM_KEYS = {
@@ -211,7 +211,7 @@ def write_user_folder(root: Path, algo_yaml: str) -> Path:
 
 
 def test_a_user_folder_adds_studies_and_algos(tmp_path):
-    algo = "_target_: bioswim.control.waveform.Waveform\nwaveform: sine\nfrequency_hz: 1.0\n"
+    algo = "_target_: bioswim.algos.open_loop.Waveform\nwaveform: sine\nfrequency_hz: 1.0\n"
     user = write_user_folder(tmp_path / "mine", algo)
     folder = tmp_path / "out"
     code = run_cli("run", "--config-dir", str(user), "study=my_speed", "profile=smoke", f"hydra.sweep.dir={folder}")
@@ -222,7 +222,7 @@ def test_a_user_folder_adds_studies_and_algos(tmp_path):
 
 def test_a_run_that_raises_is_failed_with_its_error_and_the_others_finish(tmp_path, monkeypatch):
     (tmp_path / "flaky_algo.py").write_text(
-        "from bioswim.control.waveform import Waveform\n"
+        "from bioswim.algos.open_loop import Waveform\n"
         "class Flaky(Waveform):\n"
         "    def execute(self, task, seed, run_dir):\n"
         "        if self.frequency_hz > 1.0:\n"
@@ -254,7 +254,7 @@ def test_list_names_every_study_with_its_paper_and_figure(capsys):
 
 def test_a_study_whose_every_run_fails_still_writes_its_report(tmp_path, monkeypatch):
     (tmp_path / "broken_algo.py").write_text(
-        "from bioswim.learn.sb3_learner import SB3Learner\n"
+        "from bioswim.algos.sb3 import SB3Learner\n"
         "class Broken(SB3Learner):\n"
         "    def execute(self, task, seed, run_dir):\n"
         "        raise RuntimeError('no learning today')\n"

@@ -11,7 +11,8 @@ from omegaconf import OmegaConf
 
 from bioswim.config import validate_component
 from bioswim.errors import ConfigError
-from bioswim.robots.ubot import UBot, equivalent_box
+from bioswim.robots.ubot import UBot
+from bioswim.robots.ubot_model import equivalent_box
 
 RHO = 1000.0
 SWIM_S = 20.0  # added mass slows the start-up from rest: compare gaits late in the swim, at the same time

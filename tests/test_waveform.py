@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from bioswim.control.waveform import Waveform, unit_wave
+from bioswim.algos.open_loop import Waveform
+from bioswim.control.waveform import unit_wave
 from bioswim.tasks.gait_metrics import bang_bang_fraction, mean_speed
 
 

@@ -1,28 +1,11 @@
 """Matsuoka's two-neuron CPG in a head→tail chain: the µBot's gait generator (seed 003, §III, eq. 1, Table I).
 
-Each module i = 1..n holds two mutually inhibiting neurons j = 1, 2 (eq. 1, with τ1 = τ2 = τ as in Table I):
-
-    τ U'_ij + U_ij = u_i − β V_ij − μ y_i,3−j + ω_i,i−1 y_i−1,j
-    τ V'_ij + V_ij = y_ij,        y_ij = max(0, U_ij),        output_i = y_i1 − y_i2
-
-β (adaptation, 4.5) and μ (mutual inhibition, 3) are fixed; τ, the chain weights ω_i,i−1 (module 1, the head, gets
-no input) and the stimuli u_i are learned through v = [100τ, 100ω21/τ, 100ω32/τ, 100ω43/τ, u1/τ, ..., u4/τ] (§IV.A).
-
-Integration: second-order exponential time differencing (ETD2, Cox & Matthews 2002). Every neuron's linear part,
-the same Jordan block [[−1, −β], [0, −1]]/τ, is integrated exactly over a step, and the firing rates y that drive it
-are extrapolated linearly from the last two steps. A step is then one batched matrix-vector product and one max,
-as cheap as explicit Euler, and second order. At dt/τ = 0.035 (the µBot's τ ≈ 0.058 s at a 2 ms physics step) it
-errs by 1e-4 in frequency and 0.1% in amplitude, where explicit Euler errs by 0.2% and 3%; at dt/τ = 0.2 by 1e-3 and
-4%, where Euler errs by 5% and 29%. It degrades quickly beyond dt/τ ≈ 0.3, so steps above 0.25 τ are refused.
-Converged (dt/τ = 1e-3), a free oscillator with β = 4.5, μ = 3 runs at 0.2324/τ Hz, 3% above Matsuoka's (2011)
-approximation √2/(2πτ) = 0.2251/τ, with an output amplitude of 0.320 u (REFERENCE quotes 0.225/τ and 0.33 u;
-explicit Euler at dt/τ = 0.035 gives 0.33 u). The whole history is kept: (B, steps, 6n + 1) floats, 15 MB for
-B = 15 and 5,000 steps.
-
-The symmetry of the two neurons is broken deterministically: each module starts with neuron 1 at U = 0.15 max(u, 0)
-and neuron 2, and both adaptations, at 0. With β = 4.5, μ = 3 the first half-cycle then already peaks at 0.29 u
-(the limit cycle's 0.32 u) and the next at 0.32 u, without the overshoot of a larger kick (U = u peaks at u at t = 0
-and 0.37 u next) or the few cycles of build-up of a tiny one.
+Each module holds two mutually inhibiting neurons (eq. 1, τ1 = τ2 = τ); β (adaptation, 4.5) and μ (mutual
+inhibition, 3) are fixed, and τ, the chain weights ω_i,i−1 and the stimuli u_i are learned through the paper's
+vector v = [100τ, 100ω21/τ, ..., u1/τ, ...] (§IV.A). Integration is second-order exponential time differencing
+(ETD2): each neuron's linear part exactly, its firing-rate drive extrapolated linearly; steps above 0.25 τ are
+refused. The symmetry of the two neurons is broken deterministically. `docs/algorithms.md` gives the equations,
+the integrator's accuracy against explicit Euler and the start-up.
 """
 
 from __future__ import annotations

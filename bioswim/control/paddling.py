@@ -1,49 +1,11 @@
 """The beaver's paddling gaits (seed 000): ankle paths, the hind leg's kinematics (eq. 1–5) and the action loops.
 
-**The leg's frame (Fig. 4b).** In each leg's sagittal plane the origin O is the hip joint, X points backward
-(toward the tail, the direction of the kick) and Y points down, both fixed to the body. The ankle is at (x, y).
-The paper's angles are
-
-* θ_knee, the knee's interior angle between thigh and calf (eq. 1: π for a straight leg);
-* θ_hip = π − α − β (eq. 5), the angle from the forward horizontal (−X) down to the thigh, with β the angle of
-  the hip–ankle line below the backward horizontal (eq. 4) and α the angle at the hip between that line and the
-  thigh (eq. 3, whose printed denominator 2·l1·l2 is a typo for 2·l1·L: the law of cosines at the hip).
-
-So the thigh points at φ1 = π − θ_hip and the calf at φ2 = θ_knee − θ_hip from +X toward +Y: the knee sits on the
-forward-and-down side of the hip–ankle line and the shin folds backward, as a beaver's (and a human's) does.
-β is taken with atan2(y, x), which is eq. 4's arctan(y/x) wherever x > 0 and continues it to ankles below or in
-front of the hip. `inverse_kinematics` raises ValueError for an ankle out of reach (|l1 − l2| ≤ L ≤ l1 + l2).
-
-**Servo commands (the robot's convention, `bioswim.robots.beaver`).** Every servo's zero is the leg hanging
-straight down with the foot in line with the calf; a positive command turns the left leg's distal link about
-the body's +y axis (world y points to the robot's left), i.e. backward when the link hangs down: the hip swings
-the thigh back, the knee flexes (the shin folds back), the ankle turns the toes back. For the left leg
-
-    q_hip = θ_hip − π/2,   q_knee = π − θ_knee,   q_ankle = θ_knee − θ_hip − φ_foot,
-
-where φ_foot is the foot's direction from +X toward +Y (π/2: pointing straight down). The right leg's servos are
-mirror-mounted (their shafts point outward, to −y), so the same physical motion takes the opposite command:
-a command vector is `MIRROR` × the left-leg-equivalent angles of each leg. The tail is on the body's midline:
-positive lifts its tip. This is why k_alter's sign flips on leg 2 (eq. 19) move both feet the same way, while
-k_syn (eq. 18), with equal signs on both legs, moves them mirror-opposite ways in the sagittal plane.
-
-**The stroke.** The ankle runs around an ellipse in the leg's frame: the kick (backward power stroke) along its
-lower half, the leg extended, and the recovery (forward) along its upper half, the leg tucked in; the kick takes
-`kick_fraction` of the cycle (beavers kick faster than they recover: the paper's r_a rewards it). The phase is
-warped piecewise linearly onto the ellipse, so the ankle's path is closed and its position continuous; the speed
-along the path jumps at the two turning points, where the backward speed is zero. The foot's angle φ_foot
-(`foot_angle`) sweeps from `ankle_front_deg` (toes down and forward at the kick's start) to `ankle_back_deg`
-(trailing) through the kick, so that the web meets the water square-on and its toes push back, holds the
-trailing angle through the recovery, and flips forward again over the recovery's last `ankle_flip_fraction`
-(smoothly: its rate is zero at both ends of the sweep and the flip). A trailing foot lets the folded web lie along
-the flow on the recovery (see `bioswim.robots.beaver`).
-
-**Action loops (eq. 16–19).** Eq. 17 reads act_target = k·action + act_max, with act_max "the max value of
-action". Here act_max is taken as the loop that centres the gait: action a ∈ {0, …, 9} shifts each joint's target
-by k_j·(a − center)·authority degrees, so a = center (4.5 by default) is the plain gait and the loops span
-±4.5·k_j around it. `center` and `authority` are the task's config values. With mirror-mounted servos, k_syn's
-loops offset the two legs opposite ways, so on the MuJoCo robot they hardly move the synchronous gait's mean
-pitch, while k_alter's loops move the alternate gait's by several degrees.
+In each leg's sagittal plane (Fig. 4b) the origin is the hip, X points backward and Y down; the paper's knee and
+hip angles (eq. 1–5; eq. 3's denominator read as 2·l1·L, the law of cosines at the hip) are converted to the
+robot's servo commands (`bioswim.robots.beaver`'s convention, `MIRROR` for the right leg). `PaddlingGait`
+sweeps each ankle along its path, synchronous or alternate, with the foot schedule that keeps the web open
+through the kick; its action loops shift the joint targets (eq. 16–19). `docs/models/beaver.md` gives the
+frames, the conventions and the gaits' derivation.
 """
 
 from __future__ import annotations

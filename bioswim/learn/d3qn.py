@@ -1,23 +1,11 @@
 """D3QN (seed 000, eq. 20–22): SB3's DQN with the double-DQN target and a dueling Q-network, each switchable.
 
-Written in SB3's style, so that `D3QN("MlpPolicy", env)` works outside bioswim too: the algorithm is SB3's DQN
-(replay buffer, ε-greedy rollouts, Huber loss, gradient clipping, soft target updates); what differs:
-
-- the TD target (`double=True`, van Hasselt et al., 2016): the online net chooses the next action, the target
-  net evaluates it, r + γ (1 − done) Q_target(s', argmax_a Q_online(s', a)); `double=False` is SB3's plain DQN
-  target r + γ (1 − done) max_a Q_target(s', a). The target is computed by `double_q_targets`.
-- the Q-network (`policy_kwargs={"dueling": True}`, Wang et al., 2016): shared hidden layers (`net_arch`), then
-  a value stream V(s) and an advantage stream A(s, a), Q = V + A − mean_a A (`aggregate_dueling`);
-  `dueling=False` is SB3's `QNetwork`.
-- the exploration rate may fall by a fixed amount per step (`exploration_decay_per_step`) rather than over a
-  fraction of the whole run: the paper's ε starts at 0.95 and falls by 0.005 per training step to 0.05. The
-  paper calls that value the "reward value decay factor"; a discount that shrinks each step to a floor that
-  "ensures exploration" reads as ε (REFERENCE.md does too), so it is ε here and γ is chosen in the config.
-- each gradient step's loss is appended to `loss_history` (the paper's Fig. 8 curve); it is saved with the model.
-
-Soft target updates are SB3's own: every `target_update_interval` env steps (counted in `_on_step`, also during
-`learning_starts`), SB3 2.9 applies `polyak_update(q_net, q_net_target, tau)`, so `tau=0.05,
-target_update_interval=80` is the paper's soft update; `tau=1` is a hard copy.
+Written in SB3's style, so that `D3QN("MlpPolicy", env)` works outside bioswim too. What differs from SB3's
+DQN: the double-DQN target (`double=True`, computed by `double_q_targets`), the dueling head
+(`policy_kwargs={"dueling": True}`, `aggregate_dueling`), an exploration rate that may fall by a fixed amount
+per step (`exploration_decay_per_step`: the paper's 0.95 falling by 0.005 to 0.05), and each gradient step's
+loss kept in `loss_history` (Fig. 8). Soft target updates are SB3's own (`tau`, `target_update_interval`).
+`docs/algorithms.md` says how the paper's wording was read.
 """
 
 from __future__ import annotations

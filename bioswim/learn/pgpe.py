@@ -1,36 +1,11 @@
 """PGPE, parameter-exploring policy gradients, as the µBot paper runs it (seed 003, §IV.B, eq. 2-4).
 
-Each of d parameters is drawn from its own normal distribution, v ~ N(μ, σ²); an episode evaluates N draws (plain
-sampling: N = 15 is odd, so not the symmetric sampling of Sehnke et al. 2010) and moves ρ = [μ, σ] up the policy
-gradient (eq. 2, 3), with the optimal baseline b of eq. 4:
-
-    ∇μ log p = (v − μ)/σ²,    ∇σ log p = ((v − μ)² − σ²)/σ³
-    b = Σ r_i ‖∇ρ log p_i‖² / Σ ‖∇ρ log p_i‖²
-    ρ ← ρ + γ (1/N) Σ (r_i − b) ∇ρ log p_i
-
-Learning rate γ (§IV.B): 0.5 for the first 6 episodes and 1 after; within the first 6, 1 when the normalized reward
-variance is below 0.2, and 0.2 when the step would take some σ below its floor 1e-4. Learning stops when the normalized
-reward variance falls below 0.03.
-
-Choices where the paper is silent or ambiguous:
-
-- Rewards are used as they come (the paper normalizes nothing), divided only by `reward_scale`: the paper's rewards
-  were speeds in mm/s, and both the step sizes and the variance thresholds depend on the reward's unit, so rewards in
-  m/s want reward_scale = 1e-3. Normalizing rewards by their per-episode spread instead would make every step
-  full-size however flat the rewards (REFERENCE, seed 003, reports that it collapses σ within about ten episodes).
-- The normalized reward variance is "variance/mean" as written: the sample variance (ddof = 1) of the scaled rewards
-  over the absolute value of their mean (so that negative rewards work), infinite when the mean is 0.
-- The stop rule is checked before updating: an episode whose normalized variance is below the stop threshold leaves
-  μ and σ as they are (the distribution that produced it is the answer) and reports a learning rate of 0.
-- "0.2 if any σ decreases below the lower bound" is read as: if the step at the rate otherwise chosen would.
-- Guards (not in the paper, which protects σ only in the first 6 episodes). The paper's update is the vanilla gradient:
-  its σ step grows as 1/σ, so one episode can take σ from a healthy value to its floor, and its μ step grows as 1/σ
-  too, so a parameter whose σ has shrunk takes huge steps driven by the reward noise of the others. After the
-  paper's rule, each σ changes by at most a factor `max_std_change` per episode, either way, and never falls below
-  its floor; each μ moves by at most `max_mean_step` of its σ. max_std_change = max_mean_step = inf gives the
-  paper's update, clipped at the floor. On an 8-D quadratic in the paper's units (a 25 mm/s peak, curvature 0.25
-  mm/s per unit², starting 2σ off in every parameter) all of 30 unguarded runs diverged; guarded, they stop after
-  8-10 episodes at 40% of the starting distance (the stop rule's precision at this curvature).
+Each parameter is drawn from its own normal distribution; an episode evaluates N draws and moves [μ, σ] up the
+policy gradient with the optimal baseline of eq. 4, at the paper's learning-rate schedule, until the normalized
+reward variance falls below its stop threshold. Rewards are divided by `reward_scale` (the paper's unit was
+mm/s); two guards the paper lacks bound each episode's change of σ (`max_std_change`) and of μ
+(`max_mean_step`, in units of σ); infinite guards give the paper's update. `docs/algorithms.md` gives the
+equations and every choice where the paper is silent, with its reason.
 """
 
 from __future__ import annotations

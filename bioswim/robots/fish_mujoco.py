@@ -1,49 +1,10 @@
 """The robotic fish of seed 001 in MuJoCo (paper, Fig. 7-8): dm_control's fish on one axis, against a flow.
 
-The model is `fish_mujoco.xml` beside this module. The body axis is world x with the head upstream (+x); the
-tunnel's flow is MuJoCo's `wind`, (−U, 0, 0). Choices, and why:
-
-* **One slide joint at the root.** The paper's MuJoCo fish swims in 1D (Fig. 7); a slide along the body axis
-  keeps exactly the surge degree of freedom, so no heading or sideways drift needs a controller.
-* **Two tail links** as in dm_control's fish: link 1 turned by the servo about the vertical axis, link 2 (the
-  caudal fin) on an unactuated hinge with a linear spring, the compliant part that the paper credits for the
-  best frequency. Sizes are dm_control's fish.xml (its torso 16 cm, fin 3.6 cm × 7 cm); the paper gives no size
-  of its robot. Every geom has water's density, so the fish is neutrally buoyant; gravity and contacts are off.
-* **The servo as a hobby servo is built:** a DC motor under a proportional position loop. Its torque is
-  kp (φc − φ) saturated at the stall torque τs (a `position` actuator with `forcerange`), less the motor's
-  back-EMF, which acts on the joint as a damping d = τs / Ω. Unloaded and far from its target the servo
-  therefore turns at its top speed Ω, and with kp = τs / Δ its quasi-static speed is Ω clip((φc − φ)/Δ, ±1),
-  the paper's eq. 2 with a clip in place of tanh; Ω and Δ are the paper's fitted values. So at high
-  frequency the servo cannot complete its stroke and the fin's motion shrinks: that, with the fin's
-  resonance, is what makes the best frequency interior. The gear train's reflected rotor inertia is the
-  joint's armature.
-* **Water: MuJoCo's ellipsoid fluid model** (`fluidshape="ellipsoid"`) with water's density and viscosity and
-  MuJoCo's default coefficients, untuned. It gives quadratic drag on the torso and fins and Kutta lift on the
-  inclined fin, which is the thrust here (the default inertia-box model would give drag only).
-* **Added mass in the bodies, not in the fluid model.** MuJoCo's ellipsoid model applies only the
-  velocity-product part of the added-mass force (its acceleration part is "disabled due to dependency on
-  qacc" in engine_passive.c). Alone, that part has a nonzero mean over a flapping cycle, although a body in
-  periodic motion in an ideal fluid feels no mean force: with it, a 40° square wave at 0.5-4.3 Hz drove the
-  fish backward at 9-13 cm/s, faster than the flow itself. So at construction each geom's virtual mass (as
-  MuJoCo computes it for the ellipsoid) is added to its body — along the slide axis for the torso, along the
-  fin's normal for the tail links (isotropic there, which overstates the tail's surge inertia by about 40 g;
-  inertia does not set the mean speed) — with its virtual rotational inertia, and the fluid model's
-  virtual-mass terms are set to zero so nothing is counted twice. The fin's inertia in water then sets its
-  resonance, as it does for a real fin.
-* **The compliant joint's default stiffness** puts the fin's natural frequency in water, √(k / I), at the
-  paper's fitted ω0 = 12.5 rad/s (I ≈ 1.8e-5 kg·m² about the hinge, mostly added mass).
-* **What sets the speed scale** is the torso's drag, MuJoCo's default: 12.5 mN at rest in the 6 cm/s flow,
-  a drag coefficient of about 0.7 on its side area, which is a bluff body's (a streamlined body this size
-  would have perhaps a tenth of it; the robot's 53 mm float, not modelled, adds some). With it the best
-  40° square wave swims about 7 cm/s through the water, 1 cm/s over the ground.
-* **`implicitfast` at 2 ms:** the fluid forces and the servo's damping are stiff in velocity, and implicit
-  integration keeps them stable; a step of 0.5 ms changes the mean speed through the water by under 1%.
-
-Readouts: `fin_angle` is the caudal fin's angle to the body axis, the tail tip link's absolute angle
-(tail joint 1 + tail joint 2), positive counter-clockwise seen from above; `servo_angle` is tail joint 1.
-`water_force_n` is the water's net force on the fish along the body axis (upstream positive), MuJoCo's
-`qfrc_fluid` of the slide joint, as it acted over the last physics step (MuJoCo evaluates it at that step's
-start). It is the thrust less the drag, so its mean over a steady swim is about zero.
+The model is `fish_mujoco.xml` beside this module: one slide joint along the body axis (the paper's fish swims
+in 1D), a servo-driven tail link and a compliant caudal-fin link on a spring, MuJoCo's ellipsoid fluid model
+with the tunnel's flow as `wind`, and the servo modelled as a hobby servo (position loop saturated at its stall
+torque, back-EMF damping) at the paper's fitted speed and gain. Sizes are dm_control's fish. `docs/models/
+fish_mujoco.md` gives each physics choice with its reason; `tests/test_fish_mujoco.py` checks them.
 """
 
 from __future__ import annotations

@@ -1,58 +1,16 @@
 """The amphibious hexapod of seed 002 on land in MuJoCo: a body, six 3-joint legs, velocity servos, foot sensors.
 
-The robot is built with MjSpec onto the world in `hexapod.xml` (gravity, a height-field floor). World x is the
-walking direction (the body's front points to +x at reset), z is up, y points to the robot's left.
-
-**Structure.** A box body with six legs, three a side, in `LEGS` order (left front, middle, rear; right front,
-middle, rear). Each leg: a coxa on a yaw hinge at the body's edge, a femur on a pitch hinge at the coxa's end, a
-tibia on a pitch hinge at the femur's end, ending in a sphere foot; 18 joints in `JOINTS` order (per leg: coxa,
-femur, tibia), as the paper's 18 joints. The paper gives none of the dimensions or masses: all are chosen (3.1 kg
-in all, as the throw-away prototype of docs REFERENCE); conf/robot/hexapod.yaml says which.
-
-**Joint convention** (of every velocity command and angle readout). Each leg's frame has x pointing outward from
-its hip (at `mount` angle from +x: ±45° front, ±90° middle, ±135° rear), z up. All joints zero: coxa, femur and
-tibia in a straight horizontal line outward. Coxa: positive turns the leg counter-clockwise seen from above (the
-same sense on every leg, so a forward swing is positive on the right legs, negative on the left). Femur: positive
-lifts the femur (and foot). Tibia: positive folds the tibia down (and in). The standing pose: coxa 0, femur up by
-φ, tibia folded 90° + φ so it hangs vertically, with φ from `standing_height_m`.
-
-**H, the standing height** (`standing_height_m`): the height of the body's centre (the free joint's origin, the
-body box's centre) above flat ground in the standing pose, feet on the ground: H = tibia + foot radius − femur·sin φ.
-Terrains' roughness is given in units of H (`terrain_roughness_h`: 0 flat, 0.5, 1, 1.5 as the paper's 0.5H,
-1H, 1.5H rugged terrains) and means the terrain's peak-to-peak height over the arena.
-
-**Reset** fills the hfield with the configured terrain (`set_terrain` changes it for the next reset; the same
-seed gives the same terrain every reset) and spawns the robot level, at rest, facing +x, at x = −arena/2 +
-`start_margin_m`, y = 0, legs in the standing pose and servos commanded still, its body centre at the highest
-terrain point under its footprint (the feet's rectangle, plus a cell) + H + `spawn_clearance_m`. It is not
-settled: it drops the clearance and lands on the first steps (≈ 0.3 s to rest on flat ground).
-
-Physics choices, and why (each is checked by `tests/test_hexapod.py`):
-
-* **Free root joint**: the body may walk, turn, tilt and flip over (`is_flipped`).
-* **Velocity servos** because the paper's action is the 18 joint angular velocities: a `velocity` actuator
-  (torque kv·(command − joint speed), saturated at the servo's stall torque by `forcerange`), commands clipped to
-  ±`max_joint_speed_deg_s`. A zero command is a stiff damper, not a position hold: under the standing load
-  (≈ 5 N per foot) the femurs sag at ≈ load torque / kv ≈ 1°/s (REFERENCE: velocity actuators learned faster than
-  position targets but sag at zero action). Joint limits bound the motion; the gear train's reflected rotor
-  inertia (≈ 1e-7 kg·m² rotor × 300² gear ratio) is each joint's armature. It also keeps the torque-limited loop
-  stable at 5 ms: MuJoCo's implicit step drops the kv damping while the force is clamped, and with 0.002 kg·m² a
-  leg driven in the air chattered between ± the stall torque, running at 3.7× its command.
-* **Contacts**: only between the robot and the ground (not leg with leg, the geoms' contype/conaffinity), pyramidal
-  friction 1.0, MuJoCo's default soft contact. Feet are spheres, so the contact with the hfield is smooth.
-* **Foot contact**: a `touch` sensor on a site sphere a little larger than each foot, which sums the normal forces of
-  the contacts inside it (≈ 5 N per standing foot); `foot_contacts` binarizes it at `contact_threshold_n`, as the
-  paper's boolean c_foot.
-* **Floor**: one hfield covering the arena (`arena_length_m` × `arena_width_m`, vertices every `cell_m`) above a
-  solid base; its edges are the arena's end (no floor beyond).
-* **implicitfast** at 5 ms (REFERENCE's prototype): the servo damping kv is treated implicitly; the lean step path
-  is one `mj_step(model, data, nstep)` after clipping the command into `data.ctrl` in place.
+Built onto the world of `hexapod.xml` (gravity, a height-field floor) by `bioswim.robots.hexapod_model`. World
+x is the walking direction, z is up, y points to the robot's left. Six coxa-femur-tibia legs in `LEGS` order,
+18 joints in `JOINTS` order; the action is the 18 joints' angular velocities (velocity servos). H, the standing
+height, is the unit of the terrains' roughness (0, 0.5H, 1H, 1.5H). The paper gives no dimension or mass: all
+are chosen (conf/robot/hexapod.yaml). `docs/models/hexapod.md` gives the joint convention, the reset and each
+physics choice with its reason; `tests/test_hexapod.py` checks them.
 """
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 from typing import Annotated
 
 import mujoco
@@ -60,21 +18,18 @@ import numpy as np
 from pydantic import Field
 
 from bioswim.robots.divergence import Diverged
+from bioswim.robots.hexapod_model import (
+    JOINTS,
+    LEGS,
+    add_body,
+    add_leg,
+    add_servos,
+    joint_ranges_deg,
+    new_spec,
+    standing_angles,
+)
 from bioswim.robots.mujoco_copy import BindsViews
 from bioswim.robots.terrain import fill_hfield, rugged_heights
-
-TEMPLATE = Path(__file__).with_name("hexapod.xml")
-# (name, hip x as a fraction of the body's half length, side: +1 left / −1 right, mount angle from +x, degrees)
-LEGS = (
-    ("lf", 1.0, 1.0, 45.0),
-    ("lm", 0.0, 1.0, 90.0),
-    ("lr", -1.0, 1.0, 135.0),
-    ("rf", 1.0, -1.0, -45.0),
-    ("rm", 0.0, -1.0, -90.0),
-    ("rr", -1.0, -1.0, -135.0),
-)
-PARTS = ("coxa", "femur", "tibia")
-JOINTS = tuple(f"{leg}_{part}" for leg, *_ in LEGS for part in PARTS)
 
 Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
@@ -129,33 +84,13 @@ class Hexapod(BindsViews):
         timestep_s: Annotated[float, Field(gt=0, le=0.01)] = 0.005,
         speed_bound_m_s: Positive = 20.0,
     ) -> None:
-        limits = {
-            "coxa": (coxa_min_deg, coxa_max_deg),
-            "femur": (femur_min_deg, femur_max_deg),
-            "tibia": (tibia_min_deg, tibia_max_deg),
-        }
-        for name, (low, high) in limits.items():
-            if not low < high:
-                raise ValueError(f"robot.{name}_min_deg={low:g} must be below robot.{name}_max_deg={high:g}")
+        dims = {name: value for name, value in locals().items() if name != "self"}  # the parameters, for the builders
+        limits_deg = joint_ranges_deg(dims)
         legs_mass = 6 * (coxa_mass_kg + femur_mass_kg + tibia_mass_kg)
         self.body_mass_kg = mass_kg - legs_mass
         if self.body_mass_kg <= 0.2 * mass_kg:
             raise ValueError(f"the legs ({legs_mass:.3g} kg) leave the body {self.body_mass_kg:.3g} kg of {mass_kg} kg")
-        sin_phi = (tibia_length_m + foot_radius_m - standing_height_m) / femur_length_m
-        if not -1 < sin_phi < 1:
-            raise ValueError(
-                f"standing_height_m={standing_height_m} is out of the legs' reach (tibia + foot ± femur: "
-                f"{tibia_length_m + foot_radius_m - femur_length_m:.3g}.."
-                f"{tibia_length_m + foot_radius_m + femur_length_m:.3g} m)"
-            )
-        femur_stand = math.asin(sin_phi)
-        tibia_stand = math.pi / 2 + femur_stand
-        if standing_height_m <= body_height_m / 2 + spawn_clearance_m:
-            raise ValueError(f"standing_height_m={standing_height_m} leaves the body on the ground")
-        for name, angle in (("femur", femur_stand), ("tibia", tibia_stand)):
-            low, high = np.radians(limits[name])
-            if not low <= angle <= high:
-                raise ValueError(f"the standing pose's {name} angle {math.degrees(angle):.1f}° is outside its limits")
+        femur_stand, tibia_stand = standing_angles(dims, limits_deg)
         self.mass_kg = mass_kg
         self.standing_height_m = standing_height_m
         self.timestep_s = timestep_s
@@ -168,84 +103,23 @@ class Hexapod(BindsViews):
         self.bump_size_m = bump_size_m
         self.spawn_clearance_m = spawn_clearance_m
         self.start_xy_m = np.array([-arena_length_m / 2 + start_margin_m, 0.0])
-
-        spec = mujoco.MjSpec.from_file(str(TEMPLATE))
-        spec.option.timestep = timestep_s
-        self._rows = round(arena_width_m / cell_m) + 1
-        self._cols = round(arena_length_m / cell_m) + 1
-        hfield = spec.hfield("terrain")
-        hfield.nrow, hfield.ncol = self._rows, self._cols
-        hfield.size = [arena_length_m / 2, arena_width_m / 2, 1.0, hfield_base_m]
-        hfield.userdata = [0.0] * (self._rows * self._cols)
-
-        body = spec.worldbody.add_body(name="body", pos=[0.0, 0.0, standing_height_m])
-        body.add_freejoint(name="root")
-        body.add_geom(
-            name="body",
-            type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=[body_length_m / 2, body_width_m / 2, body_height_m / 2],
-            mass=self.body_mass_kg,
-            material="body",
-        )
-        body.add_site(name="imu", pos=[0, 0, 0], size=[0.01, 0, 0])
-        ranges = {name: np.radians(value) for name, value in limits.items()}
-        self.joint_limits_rad = np.empty((len(JOINTS), 2))
         self.standing_pose_rad = np.tile([0.0, femur_stand, tibia_stand], len(LEGS))
-        for leg, x_frac, side, mount_deg in LEGS:
-            mount = math.radians(mount_deg)
-            hip = body.add_body(
-                name=f"{leg}_coxa",
-                pos=[x_frac * body_length_m / 2, side * body_width_m / 2, 0.0],
-                quat=[math.cos(mount / 2), 0.0, 0.0, math.sin(mount / 2)],
-            )
-            femur = hip.add_body(name=f"{leg}_femur", pos=[coxa_length_m, 0, 0])
-            tibia = femur.add_body(name=f"{leg}_tibia", pos=[femur_length_m, 0, 0])
-            links = [
-                (hip, "coxa", [0, 0, 1], coxa_length_m, coxa_mass_kg),
-                (femur, "femur", [0, -1, 0], femur_length_m, femur_mass_kg),
-                (tibia, "tibia", [0, 1, 0], tibia_length_m, tibia_mass_kg),
-            ]
-            for link, part, axis, length, mass in links:
-                joint = link.add_joint(name=f"{leg}_{part}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis)
-                joint.range = list(ranges[part])
-                joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
-                joint.armature = servo_armature_kg_m2
-                link.add_geom(
-                    name=f"{leg}_{part}",
-                    type=mujoco.mjtGeom.mjGEOM_CAPSULE,
-                    fromto=[0, 0, 0, length, 0, 0],
-                    size=[leg_radius_m, 0, 0],
-                    mass=mass,
-                    material="leg",
-                    friction=[friction, 0.005, 0.0001],
-                )
-            tibia.add_geom(
-                name=f"{leg}_foot",
-                type=mujoco.mjtGeom.mjGEOM_SPHERE,
-                pos=[tibia_length_m, 0, 0],
-                size=[foot_radius_m, 0, 0],
-                mass=0.0,
-                material="foot",
-                friction=[friction, 0.005, 0.0001],
-            )
-            tibia.add_site(name=f"{leg}_foot", pos=[tibia_length_m, 0, 0], size=[1.3 * foot_radius_m, 0, 0])
-            spec.add_sensor(
-                name=f"{leg}_touch",
-                type=mujoco.mjtSensor.mjSENS_TOUCH,
-                objtype=mujoco.mjtObj.mjOBJ_SITE,
-                objname=f"{leg}_foot",
-            )
-        for i, name in enumerate(JOINTS):
-            self.joint_limits_rad[i] = ranges[name.split("_")[1]]
-            servo = spec.add_actuator(name=name, target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-            servo.set_to_velocity(kv=servo_kv_nms_per_rad)
-            servo.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-            servo.ctrlrange = [-self.max_joint_speed_rad_s, self.max_joint_speed_rad_s]
-            servo.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
-            servo.forcerange = [-servo_force_limit_nm, servo_force_limit_nm]
+
+        spec, self._rows, self._cols = new_spec(dims)
+        body = add_body(spec, dims, self.body_mass_kg)
+        ranges = {name: np.radians(value) for name, value in limits_deg.items()}
+        for leg in LEGS:
+            add_leg(spec, body, leg, dims, ranges)
+        self.joint_limits_rad = add_servos(spec, dims, ranges, self.max_joint_speed_rad_s)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
+        self._bind_indices()
+        self.footprint_half_m = self._footprint_half(foot_radius_m, cell_m)
+        self.set_terrain(terrain_roughness_h, terrain_seed)
+        self.reset()
 
+    def _bind_indices(self) -> None:
+        """Indices and persistent views for the lean step path (the joints' qpos, the touch sensors' data)."""
         m = self.model
         self._hfield = m.hfield("terrain").id
         self._body = m.body("body").id
@@ -257,13 +131,13 @@ class Hexapod(BindsViews):
             raise AssertionError("the touch sensors are expected first in sensordata")
         self.bind_views()
 
-        # the footprint: the feet's rectangle in the standing pose, plus a foot and a cell, about the body's centre
+    def _footprint_half(self, foot_radius_m: float, cell_m: float) -> np.ndarray:
+        """Half the feet's rectangle in the standing pose about the body's centre, plus a foot and a cell (m)."""
+        m = self.model
         self.data.qpos[7:] = self.standing_pose_rad
         mujoco.mj_kinematics(m, self.data)
         feet = np.array([self.data.geom_xpos[m.geom(f"{leg}_foot").id][:2] for leg, *_ in LEGS])
-        self.footprint_half_m = np.abs(feet).max(axis=0) + foot_radius_m + cell_m
-        self.set_terrain(terrain_roughness_h, terrain_seed)
-        self.reset()
+        return np.abs(feet).max(axis=0) + foot_radius_m + cell_m
 
     # --- terrain -------------------------------------------------------------------------------------------------
 

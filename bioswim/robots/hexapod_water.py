@@ -1,49 +1,10 @@
 """The amphibious hexapod of seed 002 under water: a 4-DOF marine-vehicle model driven by paddling legs.
 
-Equations (paper, underwater section), SI units, angles in radians, z down positive (z is the depth):
-
-    M ν' + C(ν) ν + D(ν) ν = τ + g,      η' = J(ψ) ν
-
-with ν = [u, v, w, r] (surge, sway, heave, yaw rate, body frame) and η = [x, y, z, ψ] (inertial frame).
-
-    M = diag(m − X_u̇, m − Y_v̇, m − Z_ẇ, I_z − N_ṙ) = diag(m11, m22, m33, m44)
-    D(ν) = diag(X_u + X_|u|u |u|, Y_v + Y_|v|v |v|, Z_w + Z_|w|w |w|, N_r + N_|r|r |r|)
-
-The config takes the added masses as positive numbers a = −X_u̇ etc., and the damping coefficients as
-positive numbers (D ν sits on the left-hand side, so it opposes the motion).
-
-Coriolis–centripetal term. For a rigid body with its centre of gravity at the body origin and diagonal added
-mass, rolling and pitching neither (p = q = 0), the 6-DOF C_RB(ν) + C_A(ν) of Fossen's book reduces to
-
-    C(ν) = [[0, 0, 0, −m22 v],
-            [0, 0, 0,  m11 u],
-            [0, 0, 0,  0    ],
-            [m22 v, −m11 u, 0, 0]]
-
-so C(ν) ν = [−m22 v r, m11 u r, 0, (m22 − m11) u v]: the surge and sway forces of a turning body and the Munk
-yaw moment. Heave couples to the horizontal plane only through p and q, which are zero here, so heave has no
-Coriolis term (the paper's "heave and yaw are decoupled"). C is skew-symmetric, so it moves kinetic energy
-½ νᵀ M ν between the degrees of freedom and never creates it: with zero thrust, damping alone brings the body
-to rest, and from rest a pure surge thrust gives no sway and no yaw (v = r = 0 stays a solution).
-
-g is the net buoyancy (buoyancy minus weight) acting on heave: g = [0, 0, −B, 0] with B > 0 for a body that
-floats up slightly. The paper assumes near-neutral buoyancy; the offset here is chosen.
-
-Kinematics, yaw only (no roll or pitch): x' = u cos ψ − v sin ψ, y' = u sin ψ + v cos ψ, z' = w, ψ' = r.
-
-The surface: the robot cannot rise above z = 0. After each integration step a depth below zero is set to zero
-and an upward heave speed (w < 0) at the surface is set to zero (an inelastic stop; the loss of buoyancy of a
-body breaking the surface is not modelled).
-
-Integration: classical fixed-step RK4 with the thrust held over the step (zero-order hold). The thrust
-τ = [X, Y, Z, N] (surge force, sway force, heave force, yaw moment) stands for the paddling legs' mean forces,
-each clipped to its limit; the gait that makes them is not modelled.
-
-Parameters: the paper does not give the identified values. The defaults are chosen for a ~2.5 kg body of
-about 0.30 × 0.25 × 0.10 m with paddling legs: added masses of the order of the displaced water per axis,
-quadratic damping ½ ρ C_d A with C_d ≈ 1 (bluff body with legs) for the frontal, side and top areas, small
-linear terms, and thrust limits a few tenths of a newton (leg paddles). With them, full surge thrust gives
-≈ 0.12 m/s and full downward heave thrust ≈ 0.07 m/s (see conf/robot/hexapod_water.yaml).
+Fossen's equations in surge, sway, heave and yaw (paper, underwater section), z down positive:
+M ν' + C(ν) ν + D(ν) ν = τ + g, η' = J(ψ) ν, with diagonal added mass, linear and quadratic damping and the
+reduced Coriolis–centripetal term of a body that neither rolls nor pitches. The legs' paddling gives the
+forces and the yaw moment τ. Added masses and damping coefficients are positive numbers in the config.
+`docs/models/hexapod_water.md` gives the equations, the integration and each choice with its reason.
 """
 
 from __future__ import annotations

@@ -1,27 +1,23 @@
 """Hold the beaver's pitch while it paddles (seed 000): 10 discrete action loops, the paper's reward (eq. 7-15).
 
-The legs paddle an open-loop gait (synchronous or alternate, `bioswim.control.paddling.PaddlingGait`, given
-to the task by its config); each control step the agent picks one of the 10 action loops of eq. 16-17, which
-shifts the joint targets of the gait by the loop's per-joint offset for the step. Observation (eq. 6): the 7
-joint angles, the pitch, `done` and `on_goal` (pitch inside the band for the last 5 steps).
+The legs paddle an open-loop gait (`bioswim.control.paddling.PaddlingGait`, from the config); each control step
+the agent picks one of the 10 action loops of eq. 16-17, shifting the gait's joint targets by the loop's offset.
+Observation (eq. 6): the 7 joint angles, the pitch, `done` and `on_goal` (in the band for the last 5 steps).
 
 Reward, with the weights in config and pitch P in degrees (P_goal = 0):
-
     r_p  = 3 w_p exp(−(P − P_goal)²)                           in the band or near it (eq. 11)
     r_r  = 2 w_r [on_goal]                                      the goal reached (eq. 12)
     r_a  = w_a exp(back_time − pull_time)                       synchronous only (eq. 15)
     r_er = w_er exp(R − mean of the last 5 R)                   R = r_p + r_r (+ r_a) of this step (eq. 13)
     r_ep = w_ep exp(−|(P − P_goal) − (mean of the last 5 P − P_goal)|)                          (eq. 14)
 
-back_time and pull_time are the seconds of this control step in which leg 1 kicks and recovers: in this
-action space the loops shift joint offsets, not the stroke's timing, so r_a follows the gait's phase and no
-action changes it (kept for fidelity to eq. 7). An episode ends (`done`) when |pitch| passes `pitch_limit_deg`.
+back_time, pull_time: the step's seconds of leg 1's kick and recovery (docs/models/beaver.md). An episode
+ends (`done`) when |pitch| passes `pitch_limit_deg`.
 """
 
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Callable
 from typing import Annotated, Any, Literal
 
 import gymnasium as gym
@@ -34,6 +30,7 @@ from bioswim.tasks.control_steps import substeps
 Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
 ACTIONS = 10  # the action loops of eq. 16
+PITCH_SERIES = ("step", "t_s", "action", "pitch_deg", "forward_speed", "x_m", "reward")  # an episode's columns
 HISTORY = 5  # steps of the reward's and pitch's history (eq. 13, 14) and of on_goal
 
 
@@ -154,34 +151,9 @@ class PitchHold(gym.Env):
         angles = self.robot.joint_angles()
         return np.array([*angles, self.robot.pitch(), float(self._done), float(on_goal)], dtype=np.float32)
 
-    def evaluate_policy(self, act: Callable[[np.ndarray], Any], seed: int = 0, on_step: Callable | None = None):
-        """Run one episode choosing action loops with act(observation) (None: the plain gait): metrics, series.
-
-        `on_step`, when given, is called after each control step (a renderer grabs its frames there).
-        """
-        observation, _ = self.reset(seed=seed)
-        start_x = float(self.robot.position()[0])
-        rows = {"step": [], "t_s": [], "action": [], "pitch_deg": [], "forward_speed": [], "x_m": [], "reward": []}
-        episode_return = 0.0
-        for i in range(self.episode_steps):
-            action = act(observation)
-            observation, reward, terminated, _, info = self.step(action)
-            episode_return += reward
-            rows["step"].append(i + 1)
-            rows["t_s"].append((i + 1) * self.control_dt_s)
-            rows["action"].append(-1 if action is None else int(action))
-            rows["pitch_deg"].append(info["pitch_deg"])
-            rows["forward_speed"].append(self.robot.forward_speed())
-            rows["x_m"].append(float(self.robot.position()[0]) - start_x)
-            rows["reward"].append(reward)
-            if on_step is not None:
-                on_step()
-            if terminated:
-                break
-        series = {name: np.asarray(values, dtype=float) for name, values in rows.items()}
-        metrics = self.episode_metrics(series)
-        metrics["episode_return"] = float(episode_return)
-        return metrics, series
+    def episode_record(self) -> PitchRecord:
+        """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        return PitchRecord(self)
 
     def episode_metrics(self, series: dict[str, np.ndarray]) -> dict[str, Any]:
         """Pitch range, in-band fraction, steps to stable (first of 5 in-band steps after which it stays), speed."""
@@ -200,6 +172,31 @@ class PitchHold(gym.Env):
             "mean_forward_speed": float(series["x_m"][-1] / duration),
             "episode_steps": float(len(pitch)),
         }
+
+
+class PitchRecord:
+    """One episode of the beaver: each step's loop, pitch, speed, progress and reward, then its pitch metrics."""
+
+    def __init__(self, task: PitchHold) -> None:
+        self.task = task
+        self.start_x = float(task.robot.position()[0])
+        self.rows: dict[str, list[float]] = {name: [] for name in PITCH_SERIES}
+
+    def add(self, action, reward: float, info: dict) -> None:
+        """Record one control step (action None: the plain gait, recorded as −1)."""
+        rows, robot, step = self.rows, self.task.robot, len(self.rows["step"]) + 1
+        rows["step"].append(step)
+        rows["t_s"].append(step * self.task.control_dt_s)
+        rows["action"].append(-1 if action is None else int(action))
+        rows["pitch_deg"].append(info["pitch_deg"])
+        rows["forward_speed"].append(robot.forward_speed())
+        rows["x_m"].append(float(robot.position()[0]) - self.start_x)
+        rows["reward"].append(reward)
+
+    def result(self) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+        """The episode's pitch metrics and its series."""
+        series = {name: np.asarray(values, dtype=float) for name, values in self.rows.items()}
+        return self.task.episode_metrics(series), series
 
 
 def steps_to_stable(inside: np.ndarray, run: int = HISTORY) -> int | None:

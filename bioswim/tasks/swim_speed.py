@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from typing import Annotated, Any, Literal
 
 import gymnasium as gym
@@ -183,27 +182,9 @@ class SwimSpeed(gym.Env):
             series.append(self.episode_series(commands[:, b], states[:, b]))
         return metrics, series
 
-    def evaluate_policy(self, act: Callable[[np.ndarray], Any], seed: int = 0, on_step: Callable | None = None):
-        """Run one episode choosing actions with act(observation): metrics, series and the episode's return.
-
-        `on_step`, when given, is called after each control step (a renderer grabs its frames there).
-        """
-        observation, _ = self.reset(seed=seed)
-        readouts = [getattr(self.robot, name) for name in self.robot.READOUTS]
-        commands = np.empty(self.episode_steps)
-        states = np.empty((self.episode_steps, len(readouts)))
-        episode_return = 0.0
-        for i in range(self.episode_steps):
-            action = act(observation)
-            commands[i] = self.normalized_command(action)
-            observation, reward, _, _, _ = self.step(action)
-            states[i] = [read() for read in readouts]
-            episode_return += reward
-            if on_step is not None:
-                on_step()
-        metrics = self.episode_metrics(commands, states)
-        metrics["episode_return"] = float(episode_return)
-        return metrics, self.episode_series(commands, states, every=1)
+    def episode_record(self) -> SwimRecord:
+        """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        return SwimRecord(self)
 
     def episode_metrics(self, commands: np.ndarray, states: np.ndarray) -> dict[str, float]:
         """Mean speed, bang-bang fraction, thrust and fin amplitude after the transient; the command's frequency.
@@ -243,6 +224,28 @@ class SwimSpeed(gym.Env):
     def vectorized(self, num_envs: int) -> SwimSpeedVector | None:
         """This task for num_envs fish at once on the batched numpy path; None for a robot without one."""
         return SwimSpeedVector(self, num_envs) if isinstance(self.robot, FishODE) else None
+
+
+class SwimRecord:
+    """One episode of the fish: each step's command φc / Φ and the robot's readouts, then its metrics."""
+
+    def __init__(self, task: SwimSpeed) -> None:
+        self.task = task
+        self.readouts = [getattr(task.robot, name) for name in task.robot.READOUTS]
+        self.commands: list[float] = []
+        self.states: list[list[float]] = []
+
+    def add(self, action, reward: float, info: dict) -> None:
+        """Record one control step: the command the action asked for, and the readouts after it."""
+        del reward, info
+        self.commands.append(self.task.normalized_command(action))
+        self.states.append([read() for read in self.readouts])
+
+    def result(self) -> tuple[dict[str, float], dict[str, np.ndarray]]:
+        """The episode's metrics and its series at every control step."""
+        commands = np.asarray(self.commands, dtype=float)
+        states = np.asarray(self.states, dtype=float).reshape(len(commands), len(self.readouts))
+        return self.task.episode_metrics(commands, states), self.task.episode_series(commands, states, every=1)
 
 
 class SwimSpeedVector(VectorEnv):

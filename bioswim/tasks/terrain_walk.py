@@ -11,7 +11,6 @@ case; the three values are config. The episode ends when the body flips, or afte
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Annotated, Any
 
 import gymnasium as gym
@@ -90,65 +89,42 @@ class TerrainWalk(gym.Env):
         out[7 + joints :] = robot.foot_contacts()
         return out
 
-    def evaluate_policy(self, act: Callable[[np.ndarray], Any], seed: int = 0, on_step: Callable | None = None):
-        """Walk one episode with act(observation): the distance covered, tripod share and the series."""
-        observation, _ = self.reset(seed=seed)
-        start = self.robot.body_position().copy()
-        rows: dict[str, list[float]] = {"step": [], "x_m": [], "y_m": [], "z_m": [], "legs_lifted": [], "reward": []}
-        episode_return, flipped = 0.0, False
-        for i in range(self.episode_steps):
-            observation, reward, flipped, _, info = self.step(act(observation))
-            position = self.robot.body_position()
-            for name, value in zip(("step", "x_m", "y_m", "z_m"), (i + 1, *(position - start)), strict=True):
-                rows[name].append(float(value))
-            rows["legs_lifted"].append(info["legs_lifted"])
-            rows["reward"].append(reward)
-            episode_return += reward
-            if on_step is not None:
-                on_step()
-            if flipped:
-                break
-        series = {name: np.asarray(values, dtype=float) for name, values in rows.items()}
+    def episode_record(self) -> WalkRecord:
+        """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        return WalkRecord(self)
+
+
+class WalkRecord:
+    """One walk of the hexapod: each step's body position from the start, legs lifted and reward; the distance."""
+
+    def __init__(self, task: TerrainWalk) -> None:
+        self.task = task
+        self.start = task.robot.body_position().copy()
+        self.rows: dict[str, list[float]] = {
+            name: [] for name in ("step", "x_m", "y_m", "z_m", "legs_lifted", "reward")
+        }
+        self.flipped = False
+
+    def add(self, action, reward: float, info: dict) -> None:
+        """Record one control step."""
+        del action
+        rows = self.rows
+        position = self.task.robot.body_position()
+        for name, value in zip(
+            ("step", "x_m", "y_m", "z_m"), (len(rows["step"]) + 1, *(position - self.start)), strict=True
+        ):
+            rows[name].append(float(value))
+        rows["legs_lifted"].append(info["legs_lifted"])
+        rows["reward"].append(reward)
+        self.flipped = self.task.robot.is_flipped()
+
+    def result(self) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+        """The distance covered, the tripod share, whether it flipped, and the series."""
+        series = {name: np.asarray(values, dtype=float) for name, values in self.rows.items()}
         metrics = {
             "distance_m": float(series["x_m"][-1]),
             "tripod_fraction": float(np.mean(series["legs_lifted"] == 3)),
-            "flipped": flipped,
-            "episode_return": float(episode_return),
-            "terrain_roughness_h": float(self.robot.terrain_roughness_h),
+            "flipped": self.flipped,
+            "terrain_roughness_h": float(self.task.robot.terrain_roughness_h),
         }
         return metrics, series
-
-
-def cross_evaluate(
-    task: TerrainWalk,
-    metrics: dict[str, Any],
-    make_policy: Callable[[], Callable],
-    roughness_h: list[float],
-    episodes: Annotated[int, Field(ge=1)] = 3,
-    first_seed: int = 1000,
-) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
-    """A learner's reference: its policy walked on every terrain, `episodes` terrains (seeds) each.
-
-    Returns the mean distance on each terrain as metrics and the `cross_eval` table, one row per (terrain,
-    episode) with the terrain the policy was trained on; a study with `summary_rows: cross_eval` pivots it.
-    """
-    del metrics  # the cross-evaluation walks the policy itself
-    trained_h = float(task.robot.terrain_roughness_h)
-    trained_seed = task.robot.terrain_seed
-    rows: dict[str, list[float]] = {"eval_roughness_h": [], "episode": [], "distance_m": [], "flipped": []}
-    for roughness in roughness_h:
-        for episode in range(episodes):
-            task.robot.set_terrain(roughness, first_seed + episode)
-            result, _ = task.evaluate_policy(make_policy(), seed=episode)
-            rows["eval_roughness_h"].append(roughness)
-            rows["episode"].append(episode)
-            rows["distance_m"].append(result["distance_m"])
-            rows["flipped"].append(result["flipped"])
-    task.robot.set_terrain(trained_h, trained_seed)
-    table = {name: np.asarray(values, dtype=float) for name, values in rows.items()}
-    table["train_roughness_h"] = np.full(len(table["episode"]), trained_h)
-    summary = {
-        f"distance_on_{roughness:g}h_m": float(np.mean(table["distance_m"][table["eval_roughness_h"] == roughness]))
-        for roughness in roughness_h
-    }
-    return summary, {"cross_eval": table}

@@ -7,7 +7,6 @@ reward of a swim is the head's mean forward speed over its last `measure_s` seco
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Annotated, Any
 
 import gymnasium as gym
@@ -117,33 +116,9 @@ class UBotSwim(gym.Env):
             series.append(self.episode_series(voltages[b], states))
         return metrics, series
 
-    def evaluate_policy(self, act: Callable[[np.ndarray], Any], seed: int = 0, on_step: Callable | None = None):
-        """Swim one episode choosing voltages with act(observation): metrics, series and the episode's return.
-
-        `on_step`, when given, is called after each control step (a renderer grabs its frames there).
-        """
-        observation, _ = self.reset(seed=seed)
-        joints = self.robot.actuator_count
-        voltages = np.empty((self.episode_steps, joints))
-        states = {
-            "head_position": np.empty((self.episode_steps, 2)),
-            "heading": np.empty(self.episode_steps),
-            "joint_angles": np.empty((self.episode_steps, joints)),
-        }
-        episode_return = 0.0
-        for i in range(self.episode_steps):
-            action = np.clip(np.asarray(act(observation), dtype=float).reshape(-1), -1.0, 1.0)
-            voltages[i] = action * self.robot.voltage_limit_v
-            observation, reward, _, _, _ = self.step(action)
-            states["head_position"][i] = self.robot.head_position()
-            states["heading"][i] = self.robot.heading()
-            states["joint_angles"][i] = self.robot.joint_angles()
-            episode_return += reward
-            if on_step is not None:
-                on_step()
-        metrics = self.episode_metrics(voltages, states)
-        metrics["episode_return"] = float(episode_return)
-        return metrics, self.episode_series(voltages, states)
+    def episode_record(self) -> UBotRecord:
+        """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        return UBotRecord(self)
 
     def _check_bounds(self, head_x: np.ndarray, episode: int) -> None:
         speeds = np.diff(head_x) / self.control_dt_s
@@ -188,3 +163,27 @@ class UBotSwim(gym.Env):
         for k in range(states["joint_angles"].shape[1]):
             columns[f"joint_angle_deg_{k + 1}"] = np.degrees(states["joint_angles"][:, k])
         return columns
+
+
+class UBotRecord:
+    """One swim of the µBot: each step's voltages, head position, heading and joint angles, then its gait."""
+
+    def __init__(self, task: UBotSwim) -> None:
+        self.task = task
+        self.voltages: list[np.ndarray] = []
+        self.states: dict[str, list] = {"head_position": [], "heading": [], "joint_angles": []}
+
+    def add(self, action, reward: float, info: dict) -> None:
+        """Record one control step: the voltages the action held, and the body after it."""
+        del reward, info
+        robot = self.task.robot
+        self.voltages.append(np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0) * robot.voltage_limit_v)
+        self.states["head_position"].append(np.array(robot.head_position(), dtype=float))  # copies, not views
+        self.states["heading"].append(float(robot.heading()))
+        self.states["joint_angles"].append(np.array(robot.joint_angles(), dtype=float))
+
+    def result(self) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+        """The swim's metrics (speed, frequency, the travelling wave) and its series."""
+        voltages = np.array(self.voltages, dtype=float)
+        states = {name: np.array(values, dtype=float) for name, values in self.states.items()}
+        return self.task.episode_metrics(voltages, states), self.task.episode_series(voltages, states)

@@ -1,6 +1,6 @@
 """An underwater mission of the hexapod (seed 002, in water): the robot and how long the mission may last.
 
-The missions (path following, depth control) are flown by controllers (`bioswim.control.missions`), which read
+The missions (path following, depth control) are flown by controllers (`bioswim.algos.missions`), which read
 the robot and the time limit from this task; there is no reward: the controllers are not learned.
 """
 

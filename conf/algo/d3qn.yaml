@@ -1,19 +1,14 @@
 # D3QN (seed 000, eq. 20–22): SB3's DQN with the double-DQN target and a dueling head (bioswim/learn/d3qn.py).
 # Ablation: algo.hyperparameters.double=false (plain DQN target) and/or algo.policy_kwargs.dueling=false (SB3's
 # plain Q-network). Pair it with a task whose action is discrete. ≈ 670 env steps/s on CartPole (one thread).
-_target_: bioswim.learn.sb3_learner.SB3Learner
+defaults:
+  - sb3_base
+  - _self_
+
 algorithm: bioswim.learn.d3qn.D3QN  # SB3's DQN with double target and dueling head, in SB3's style
-policy: MlpPolicy  # D3QNPolicy: dueling or plain online and target Q-networks
 total_steps: 10000  # env-step budget (paper: 100 episodes × 100 steps)
 eval_every_steps: 1000  # evaluate the greedy policy every this many env steps
 n_envs: 1  # one env: one gradient step per env step, as the paper trains on one robot
-torch_threads: 1  # torch CPU threads of this run
-progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
-reference: bioswim.control.pitch_baselines.compare_with_gait  # the learned pitch against the plain gait's
-reference_options: {}  # keyword options of that comparison (it takes none)
-normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
-device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
-normalize_rewards: false  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
 policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   net_arch: [128]  # shared hidden layers before the value and advantage streams (paper, Table 2: one of 128)
   dueling: true  # Q = V + A − mean A; false: SB3's plain Q-network (ablation)

@@ -1,21 +1,15 @@
 # DroQ (seed 001, Fig. 10): SAC whose critics have dropout and layer norm, 20 critic updates per env step.
-# 2.5–4.2 env steps/s measured on this CPU (the other core busy): 3,500 steps take about 14–26 minutes.
 # Exploring once per episode instead of every step (the servo filters per-step noise out):
 #   algo.hyperparameters.use_sde=true 'algo.hyperparameters.train_freq=[1,episode]'
 #   algo.hyperparameters.gradient_steps=-1   (updates_per_env_step keeps 20 updates per env step)
-_target_: bioswim.learn.sb3_learner.SB3Learner
+defaults:
+  - sb3_base
+  - _self_
+
 algorithm: bioswim.learn.droq.DroQ  # SAC with DroQ's critics (bioswim/learn/droq.py), in SB3's style
-policy: MlpPolicy  # DroQPolicy
 total_steps: 3500  # env-step budget; chosen: the paper gives none (REFERENCE.md: SAC at UTD 20 reached 0.9–0.95 of the best square wave by 3,500)
 eval_every_steps: 500  # evaluate the deterministic policy every this many env steps
-n_envs: 1  # one env: every env step is followed by gradient_steps updates
-torch_threads: 1  # torch CPU threads of this run
-progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
-reference: bioswim.control.waveform.compare_with_square_waves  # the open-loop gait the learned one is compared with
-reference_options:  # passed to the reference comparison (`reference` above)
-  frequencies_hz: null  # square waves swept for that comparison; null: fish_speed's 0.1–5 Hz
 normalize_observations: true  # SB3's VecNormalize on observations (running mean and std, saved with the model)
-device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
 normalize_rewards: true  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
 policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   dropout_rate: 0.05  # dropout after each hidden linear layer of the critics (paper: 0.05)

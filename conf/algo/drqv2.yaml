@@ -1,19 +1,14 @@
 # DrQ-v2 (seed 001, Fig. 5 and 6b) from the simulator's images: set task.observation=pixels (84 × 84, the paper's).
 # The paper's network, sized for a GPU: on this 2-core CPU one update (per 2 env steps) takes about 2 s.
-_target_: bioswim.learn.sb3_learner.SB3Learner
+defaults:
+  - sb3_base
+  - _self_
+
 algorithm: bioswim.learn.drqv2.DrQv2  # DrQ-v2 in SB3's style (bioswim/learn/drqv2.py), on 3 stacked frames
 policy: CnnPolicy  # DrQv2Policy: pixel encoder, deterministic actor, twin critics and their target
 total_steps: 500000  # env-step budget (DrQ-v2's easy DMC tasks: about 500k agent steps)
 eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps (paper: 5000)
-n_envs: 1  # one env: every 2 env steps are followed by one update
-torch_threads: 1  # torch CPU threads of this run
-progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
-reference: bioswim.control.waveform.compare_with_square_waves  # the open-loop gait the learned one is compared with
-reference_options:  # passed to the reference comparison (`reference` above)
-  frequencies_hz: null  # square waves swept for that comparison; null: fish_speed's 0.1–5 Hz
-normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
 device: auto  # torch device: cpu, cuda or auto (cuda when there is one)
-normalize_rewards: false  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
 policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
   channels: 32  # channels of each 3×3 convolution of the encoder (DrQ-v2: 32)
   strides: [2, 1, 1, 1]  # one stride per convolution: four convolutions, the first strided (DrQ-v2)

@@ -1,37 +1,15 @@
-# DrQ-v2 (seed 001, Fig. 5 and 6b) with a reduced network for a 2-core CPU: set task.observation=pixels.
-# Same algorithm as drqv2.yaml; 84 × 84 images kept (at 64 the fin is 4 px long); the first two convolutions
-# strided, hidden 256, batch 64: about 7 updates/s measured here with the CPU shared (15 at task.pixels=64).
-_target_: bioswim.learn.sb3_learner.SB3Learner
-algorithm: bioswim.learn.drqv2.DrQv2  # DrQ-v2 in SB3's style (bioswim/learn/drqv2.py), on 3 stacked frames
-policy: CnnPolicy  # DrQv2Policy: pixel encoder, deterministic actor, twin critics and their target
-total_steps: 50000  # env-step budget: 24,000 updates, about an hour here
-eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps (paper: 5000)
-n_envs: 1  # one env: every 2 env steps are followed by one update
-torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
-progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles
-reference: bioswim.control.waveform.compare_with_square_waves  # the open-loop gait the learned one is compared with
-reference_options:  # passed to the reference comparison (`reference` above)
-  frequencies_hz: null  # square waves swept for that comparison; null: fish_speed's 0.1–5 Hz
-normalize_observations: false  # SB3's VecNormalize on observations (running mean and std, saved with the model)
-device: cpu  # torch device: cpu, cuda or auto (cuda when there is one)
-normalize_rewards: false  # SB3's VecNormalize on rewards (scaled by a running std of the discounted return)
-policy_kwargs:  # passed to the policy (its networks), as SB3 takes them
-  channels: 32  # channels of each 3×3 convolution of the encoder (DrQ-v2: 32)
-  strides: [2, 2, 1, 1]  # one stride per convolution: the first two strided, 16 × 16 maps at 84 px (DrQ-v2: 1st only)
-  feature_dim: 50  # width of the trunk on the encoder's features: linear → layer norm → tanh (DrQ-v2: 50)
-  hidden_dim: 256  # width of the two hidden layers of the actor and of each critic (DrQ-v2: 1024)
-hyperparameters:  # passed to DrQv2 as they are
-  learning_rate: 1.0e-4  # Adam step size of encoder, actor and critics (DrQ-v2: 1e-4)
+# DrQ-v2 (seed 001, Fig. 5 and 6b) with a reduced network for a CPU: set task.observation=pixels.
+# drqv2.yaml's algorithm and settings; 84 × 84 images kept (at 64 px the fin is 4 px long).
+defaults:
+  - drqv2
+  - _self_
+
+total_steps: 50000  # env-step budget; chosen: the cpu profile's (24,000 updates)
+device: cpu  # torch device: a CPU run
+policy_kwargs:
+  strides: [2, 2, 1, 1]  # the first two convolutions strided, 16 × 16 maps at 84 px; chosen (DrQ-v2: the 1st only)
+  hidden_dim: 256  # width of the two hidden layers of the actor and of each critic; chosen (DrQ-v2: 1024)
+hyperparameters:
   buffer_size: 50000  # replay capacity (transitions): the whole budget; 127 kB each at 84 × 84 × 9: 6.4 GB
-  learning_starts: 2000  # env steps of uniform random actions before learning (DrQ-v2: 4000 frames = 2000 steps)
-  batch_size: 64  # minibatch size of each update (DrQ-v2: 256)
-  tau: 0.01  # soft update rate of the target critics (DrQ-v2: 0.01)
-  gamma: 0.99  # discount factor (DrQ-v2: 0.99)
-  n_steps: 3  # n-step returns, from SB3's NStepReplayBuffer (DrQ-v2: 3)
-  train_freq: 2  # env steps between updates (DrQ-v2: 2)
-  gradient_steps: 1  # updates each time (DrQ-v2: 1)
-  noise_start: 1.0  # exploration noise std at env step 0 (DrQ-v2: 1.0)
-  noise_end: 0.1  # exploration noise std from noise_schedule_steps on (DrQ-v2: 0.1)
+  batch_size: 64  # minibatch size of each update; chosen (DrQ-v2: 256)
   noise_schedule_steps: 25000  # env steps of the linear noise schedule: half the budget
-  noise_clip: 0.3  # clip of the noise on the actions of the target and of the actor's update (DrQ-v2: 0.3)
-  shift_pad: 4  # random shift of up to ±4 px of obs and next obs, edges replicated (DrQ-v2: 4)

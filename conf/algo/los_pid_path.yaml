@@ -1,5 +1,5 @@
 # LOS guidance + PID yaw and surge along the sigmoid path (seed 002, in water); depth held by PID.
-_target_: bioswim.control.missions.PathMission
+_target_: bioswim.algos.missions.PathMission
 waypoint_spacing_m: 0.2  # waypoints along the sigmoid curve through A, B, C; chosen (the paper gives none)
 acceptance_radius_m: 0.13  # the LOS circle of acceptance R (paper)
 speed_m_s: 0.08  # surge speed setpoint; chosen

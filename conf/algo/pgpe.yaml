@@ -2,7 +2,7 @@
 # distribution moved by the policy gradient with the optimal baseline; stop when the rewards' normalized
 # variance falls below 0.03. The learned vector is the paper's v = [τ*, ω21*, ω32*, ω43*, u1*, ..., u4*] with
 # τ* = 100τ, ω* = 100ω/τ, u* = u/τ.
-_target_: bioswim.learn.cpg_search.CPGSearch
+_target_: bioswim.algos.cpg_search.CPGSearch
 initial_vector: [11.6, 100.0, 100.0, 100.0, 4.3, 4.3, 4.3, 4.3]  # chosen: ≈ 2 Hz (τ = 0.116 s), a head-to-tail lag, ≈ 6 V
 initial_std: [0.2, 30.0, 30.0, 30.0, 0.3, 0.3, 0.3, 0.3]  # σ of θ: of ln τ* and ln u* (relative), of ω* (absolute); chosen
 initial_spread: 1.0  # each seed starts its mean this many σ away at random (the paper's "varying initial conditions")

@@ -13,4 +13,4 @@ water_viscosity_pa_s: 1.0e-3  # μ of MuJoCo's fluid model (water at 20 °C)
 command_limit_deg: 60.0  # the servo's range, φc ∈ [−60°, 60°] (paper, section IV.A)
 timestep_s: 0.002  # physics step, implicitfast (chosen: at 0.5 ms the speed through the water moves by < 1%)
 speed_bound_m_s: 10.0  # a speed beyond this means the simulation diverged (chosen)
-threads: 2  # threads of mujoco.rollout in simulate_batch (chosen: this machine's cores)
+threads: 2  # threads of mujoco.rollout in simulate_batch; chosen: the reference machine's 2 cores

@@ -6,7 +6,7 @@ worker, and each worker runs its chunk through bioswim's composer, which compose
 choices. loky starts clean worker processes and notices one that dies: a worker killed mid-way ends the sweep
 with an error, the records already finished stay, and a rerun resumes. Each worker uses one torch thread unless
 the algo asks for more (`algo.torch_threads`), and joblib caps the BLAS threads of each at cores / n_jobs.
-`bioswim run` starts the workers (`workers_started`) while it validates the sweep, so their start-up (a
+`bioswim run` starts the workers (`JoblibLauncher.warm_up`) while it validates the sweep, so their start-up (a
 process and bioswim's imports each, about half a second) overlaps work the parent does anyway; the launch
 then finds them running (joblib reuses loky's executor).
 """
@@ -26,8 +26,8 @@ from hydra.core.utils import JobReturn, setup_globals
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf
 
-from bioswim.compose import JobComposer, parse_all
 from bioswim.config import CONF_DIR
+from bioswim.sweep.compose import JobComposer, parse_all
 from hydra_plugins.bioswim_plugins.launcher import ContextLauncher, LocalLauncher, Progress, chunks_of
 
 
@@ -109,6 +109,8 @@ def workers_started(hydra_overrides: Sequence[str]) -> Iterator[set[int]]:
 
 class JoblibLauncher(ContextLauncher):
     """The jobs in chunks on joblib's worker processes; their results in launch order."""
+
+    warm_up = staticmethod(workers_started)  # bioswim's StudyRunner holds it open while it validates the jobs
 
     def __init__(
         self, n_jobs: int = -1, backend: str = "loky", chunks_per_worker: int = 4, verbose: int = 0,

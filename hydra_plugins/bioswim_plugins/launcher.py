@@ -26,7 +26,7 @@ from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict, read_write
 
-from bioswim.compose import JobComposer
+from bioswim.sweep.compose import JobComposer
 
 
 class ContextLauncher(Launcher):

@@ -5,7 +5,7 @@
 _target_: hydra_plugins.bioswim_plugins.ray_launcher.RayLauncher  # the launcher class
 address: null  # the cluster to join: "auto" (the one this node belongs to), "HOST:6379"; null: start a local one
 init:  # further keyword arguments of ray.init; null values are left to Ray's defaults
-  num_cpus: null  # CPUs of a local cluster this launcher starts; null: every core of this machine
+  num_cpus: null  # CPUs of a local cluster this launcher starts; null: every local core
   include_dashboard: false  # Ray's web dashboard (needs ray[default]); off for sweeps
   log_to_driver: true  # show the workers' stdout/stderr in this terminal
   runtime_env: null  # Ray runtime environment for the tasks, e.g. {env_vars: {MUJOCO_GL: egl}}

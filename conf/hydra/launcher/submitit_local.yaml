@@ -1,5 +1,5 @@
 # Slurm's code path without a cluster: Hydra's submitit launcher with submitit's local executor pickles each
-# run and starts it in a subprocess of this machine (all of them at once), as `slurm` submits them to sbatch.
+# run and starts it in a local subprocess (all of them at once), as `slurm` submits them to sbatch.
 # Use it to check a study and its environment before submitting it; results are identical to sequential runs.
 _target_: hydra_plugins.hydra_submitit_launcher.submitit_launcher.LocalLauncher  # submitit, local executor
 submitit_folder: ${hydra.sweep.dir}/.submitit/%j  # submitit's pickles and each run's logs

@@ -1,4 +1,4 @@
-"""Learn a policy with a Stable-Baselines3 algorithm within a budget of env steps, evaluating periodically."""
+"""Learn a policy with a Stable-Baselines3 algorithm (or one in SB3's style) within a budget of env steps."""
 
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from bioswim.config import import_target
 from bioswim.errors import ConfigError
+from bioswim.evaluate.episodes import run_episode
 from bioswim.learn.callbacks import PeriodicEvaluation, TrainingRecord
 from bioswim.learn.vec_env import BatchedVecEnv
 
@@ -37,8 +38,6 @@ class SB3Learner:
         policy_kwargs: dict[str, Any] | None = None,
         torch_threads: PositiveInt = 1,
         progress_bar: bool = False,
-        reference: str | None = None,
-        reference_options: dict[str, Any] | None = None,
         normalize_observations: bool = False,
         normalize_rewards: bool = False,
         device: str = "cpu",
@@ -54,11 +53,10 @@ class SB3Learner:
         self.policy_kwargs = dict(policy_kwargs or {})
         self.torch_threads = torch_threads
         self.progress_bar = progress_bar
-        self.reference = reference
-        self.reference_options = {k: v for k, v in (reference_options or {}).items() if v is not None}
         self.normalize_observations = normalize_observations
         self.normalize_rewards = normalize_rewards
         self.device = device
+        self._loaded: dict[Path, tuple] = {}  # run folder → its best model and normalizer, read once
 
     @classmethod
     def check_config(cls, algo: dict[str, Any], robot: dict[str, Any]) -> None:
@@ -71,16 +69,6 @@ class SB3Learner:
         for name in algo["hyperparameters"] or {}:
             if name not in allowed:
                 raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(sorted(allowed))}")
-        if algo["reference"] is not None:
-            compare = import_target(algo["reference"])
-            options = {k: v for k, v in (algo["reference_options"] or {}).items() if v is not None}
-            try:
-                inspect.signature(compare).bind(None, None, None, **options)
-            except TypeError:
-                allowed = ", ".join(list(inspect.signature(compare).parameters)[3:])
-                raise ConfigError(
-                    f"algo.reference_options {sorted(options)} do not fit {algo['reference']}; allowed: {allowed}"
-                ) from None
 
     def build(self, task, seed: int, tensorboard_dir: Path | None = None):
         """The SB3 model on n_envs copies of the task.
@@ -117,18 +105,18 @@ class SB3Learner:
         )
 
     def execute(self, task, seed: int, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
-        """Learn, keep the best evaluated model, and compare its episode with the task's open-loop reference.
+        """Learn and keep the best evaluated model: the best evaluation's metrics, and the run's tables.
 
         Tables: `metrics` (the evaluation curve), `episode` (the best evaluation episode), `training` (every
-        training step's reward and the task's training readouts), `training_episodes`, `loss` (each gradient
-        step's loss, for an algorithm that keeps a `loss_history`), and the task's reference tables.
+        training step's reward and the task's training readouts), `training_episodes`, and `loss` (each gradient
+        step's loss, for an algorithm that keeps a `loss_history`).
         """
         model = self.build(task, seed, run_dir / "tensorboard")
         evaluation_task = copy.deepcopy(task)
         normalizer = model.get_vec_normalize_env()
 
         def evaluate(current_model):
-            return evaluation_task.evaluate_policy(policy_of(current_model, normalizer))
+            return run_episode(evaluation_task, policy_of(current_model, normalizer))
 
         def save_normalizer() -> None:  # beside best_model.zip: the statistics that model was evaluated with
             if normalizer is not None:
@@ -145,45 +133,31 @@ class SB3Learner:
         model.learn(total_timesteps=self.total_steps, callback=[evaluation, record], progress_bar=self.progress_bar)
         model.save(run_dir / "model.zip")
         metrics, episode = evaluation.best
-        comparison, references = {}, {}
-        if self.reference is not None:  # e.g. the best square wave of the same task
-            compare = import_target(self.reference)
-            make_policy = self.policy_factory(evaluation_task, run_dir)
-            comparison, references = compare(evaluation_task, metrics, make_policy, **self.reference_options)
-        metrics = {**metrics, **comparison, "final_eval_return": evaluation.curve["eval_return"][-1]}
+        metrics = {**metrics, "final_eval_return": evaluation.curve["eval_return"][-1]}
         tables = {
             "metrics": as_columns(evaluation.curve),
             "episode": episode,
             "training": as_columns(record.steps),
             "training_episodes": as_columns(record.episodes),
-            **references,
         }
         if getattr(model, "loss_history", None):
             tables["loss"] = {"gradient_step": np.arange(1, len(model.loss_history) + 1), "loss": model.loss_history}
         return metrics, tables
 
     def load_policy(self, task, run_dir: Path):
-        """The run's best saved model (with its observation normalization) as a deterministic policy of the task."""
-        return self.policy_factory(task, run_dir)()
+        """The run's best saved model (with its observation normalization) as a deterministic policy of the task.
 
-    def policy_factory(self, task, run_dir: Path):
-        """A function giving the best saved model's policy, fresh for each episode (frame stacks start empty).
-
-        The model and its normalizer are read from the run folder at the first call, once: a reference that
-        never asks for the policy (the fish's square-wave sweep) costs no loading.
+        The model and its normalizer are read from the run folder at the first call and kept: each later call
+        gives a fresh policy of the same model (a frame stack starts empty), for one episode.
         """
-        loaded: list = []
-
-        def make_policy():
-            if not loaded:
-                normalizer = None
-                if (run_dir / NORMALIZER).is_file():
-                    env = DummyVecEnv([lambda: copy.deepcopy(task)])
-                    normalizer = VecNormalize.load(str(run_dir / NORMALIZER), env)
-                loaded.extend([load_model(run_dir, self.algorithm, device=self.device), normalizer])
-            return policy_of(*loaded)
-
-        return make_policy
+        key = Path(run_dir).resolve()
+        if key not in self._loaded:
+            normalizer = None
+            if (Path(run_dir) / NORMALIZER).is_file():
+                env = DummyVecEnv([lambda: copy.deepcopy(task)])
+                normalizer = VecNormalize.load(str(Path(run_dir) / NORMALIZER), env)
+            self._loaded[key] = (load_model(run_dir, self.algorithm, device=self.device), normalizer)
+        return policy_of(*self._loaded[key])
 
 
 def constructor_parameters(cls: type) -> set[str]:

@@ -13,10 +13,11 @@ import functools
 import pickle
 from collections.abc import Callable, Sequence
 
-from hydra._internal.config_loader_impl import ConfigLoaderImpl, get_overrides_dirname
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.override_parser.types import Override
 from omegaconf import DictConfig, open_dict, read_write
+
+from bioswim.sweep.hydra_private import ConfigLoaderImpl, get_overrides_dirname
 
 _PARSER = OverridesParser.create()
 

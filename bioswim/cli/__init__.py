@@ -1,15 +1,14 @@
-"""The `bioswim` command: list studies, run one (through Hydra), rebuild a study folder's report."""
+"""The `bioswim` command: parse, call the StudyRunner (or the report, render and fit commands), print."""
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from bioswim.cli.fit_parser import add_fit_parser
 from bioswim.errors import ConfigError
-from bioswim.fit.parser import add_fit_parser
 
 USAGE = """\
 bioswim list                               the studies, with their paper and figure
@@ -50,7 +49,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
         if args.command == "fit":
-            from bioswim.fit.commands import fit_command
+            from bioswim.cli.fit import fit_command
 
             return fit_command(args)
         if args.command == "reproduce":
@@ -72,63 +71,33 @@ def run_parser() -> argparse.ArgumentParser:
 
 
 def list_command(config_dirs: list[Path]) -> int:
-    """Print every study: name, paper file, figure, description and its profiles."""
-    from bioswim.study_spec import list_studies, load_study
+    """Print every study: name, paper file, figure, description, its profiles and the full profile's runtime."""
+    from bioswim.sweep.study_spec import list_studies, load_study
 
     specs = [load_study(path) for path in list_studies(config_dirs).values()]
     width = max((len(s.name) for s in specs), default=0)
     for spec in specs:
         profiles = ", ".join(["full", *spec.profiles])
-        print(f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}  [profiles: {profiles}]")
+        runtime = f"; full profile on the reference machine: {spec.runtime}" if spec.runtime else ""
+        line = f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}"
+        print(f"{line}  [profiles: {profiles}{runtime}]")
     return 0
 
 
 def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str], rerun_stale: bool = False) -> int:
     """Plan and validate the sweep, run it through Hydra, aggregate the study folder, print the claims."""
-    outcome, study_dir = run_study(overrides, config_dirs, ["bioswim", *argv], rerun_stale)
+    from bioswim.study_runner import StudyRunner
+
+    outcome, study_dir = StudyRunner(config_dirs, rerun_stale).run(overrides, ["bioswim", *argv])
     print_outcome(study_dir, outcome)
     return 0 if outcome.all_ok() else 1
-
-
-def run_study(overrides: list[str], config_dirs: list[Path], command: list[str], rerun_stale: bool = False):
-    """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome.
-
-    Finished runs of another commit are kept and named on stderr, or run again with `rerun_stale`.
-    """
-    from bioswim.lock import study_lock
-    from bioswim.provenance import PROVENANCE, now, provenance
-    from bioswim.records import settle_stale_runs, write_atomic
-    from bioswim.study import aggregate
-
-    config_dirs = config_dirs + searchpath_dirs(overrides)
-    plan = validated_plan(overrides, config_dirs)
-    with study_lock(plan.sweep_dir):
-        settle_stale_runs(plan.sweep_dir, plan.run_names, rerun_stale)
-        plan.write(command)
-        started = now()
-        record = plan.sweep_dir / PROVENANCE
-        write_atomic(record, json.dumps(provenance(command, started), indent=1) + "\n")
-        launch_hydra(plan.hydra_argv(), config_dirs[:1])
-        write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
-        return aggregate(plan.sweep_dir), plan.sweep_dir
-
-
-def validated_plan(overrides: list[str], config_dirs: list[Path]):
-    """The study's sweep, every job validated; the joblib launcher's workers start meanwhile, when it is chosen."""
-    from bioswim.plan import plan_sweep
-    from hydra_plugins.bioswim_plugins.joblib_launcher import workers_started
-
-    plan = plan_sweep(overrides, config_dirs, validate=False)
-    with workers_started(plan.hydra_overrides):
-        plan.validate(config_dirs)
-    return plan
 
 
 def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], rerun_stale: bool = False) -> int:
     """Run the named studies (default: every one) at a profile, skipping finished runs; write REPRODUCTION.md."""
     from bioswim.records import write_atomic
     from bioswim.reproduction import REPRODUCTION, render_reproduction
-    from bioswim.study_spec import list_studies, load_study
+    from bioswim.study_runner import StudyRunner
 
     profiles = [w.split("=", 1)[1] for w in words if w.startswith("profile=")]
     names = [w for w in words if not w.startswith("profile=")]
@@ -136,31 +105,7 @@ def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], 
     if bad is not None:
         raise ConfigError(f"reproduce takes study names and profile=NAME; got {bad}")
     profile = profiles[-1] if profiles else "full"
-    known = list_studies(config_dirs)
-    unknown = [name for name in names if name not in known]
-    if unknown:
-        raise ConfigError(f"unknown study {unknown[0]!r}; allowed: {', '.join(known)}")
-    specs = [load_study(known[name]) for name in (names or known)]
-    missing = [s.name for s in specs if profile != "full" and profile not in s.profiles]
-    if missing:
-        raise ConfigError(f"profile={profile}: study {missing[0]} has no such profile; name the studies that do")
-    results, all_ok = [], True
-    for spec in specs:
-        folder = outputs / (spec.name if profile == "full" else f"{spec.name}-{profile}")
-        overrides = [f"study={spec.name}", f"profile={profile}", f"hydra.sweep.dir={folder}"]
-        command = ["bioswim", "run", *overrides]
-        outcome, study_dir = run_study(overrides, config_dirs, command, rerun_stale)
-        print_outcome(study_dir, outcome)
-        all_ok = all_ok and outcome.all_ok()
-        results.append(
-            {
-                "spec": spec,
-                "folder": study_dir,
-                "claims": outcome.claims,
-                "counts": outcome.counts_text(),
-                "deviations": outcome.deviations,
-            }
-        )
+    results, all_ok = StudyRunner(config_dirs, rerun_stale).reproduce(names, profile, outputs, print_outcome)
     write_atomic(outputs / REPRODUCTION, render_reproduction(results, profile, outputs))
     print(f"\nreproduction: {outputs / REPRODUCTION}")
     return 0 if all_ok else 1
@@ -189,32 +134,6 @@ def render_command(run_dir: Path, out: Path | None, fps: float) -> int:
     return 0
 
 
-def searchpath_dirs(overrides: list[str]) -> list[Path]:
-    """Folders named in a `hydra.searchpath=[file://...]` override, where user studies may live too."""
-    for line in overrides:
-        if line.startswith("hydra.searchpath="):
-            items = line.split("=", 1)[1].strip("[]").split(",")
-            return [Path(item.strip().removeprefix("file://")) for item in items if item.strip().startswith("file://")]
-    return []
-
-
-def launch_hydra(hydra_argv: list[str], config_dirs: list[Path]) -> None:
-    """Run Hydra's multirun over execute_run with this command line."""
-    import hydra
-
-    from bioswim.config import CONF_DIR
-    from bioswim.run import execute_run
-
-    entry = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(execute_run)
-    extra = ["--config-dir", str(config_dirs[0])] if config_dirs else []
-    saved = sys.argv
-    sys.argv = ["bioswim", *extra, *hydra_argv]
-    try:
-        entry()
-    finally:
-        sys.argv = saved
-
-
 def print_outcome(study_dir: Path, outcome) -> None:
     """The profile, the claims (the paper's, then bioswim's own) with their verdicts, and where the report is."""
     print(f"\n{outcome.spec.name} [profile {outcome.profile}: {outcome.spec.profile_description(outcome.profile)}]")
@@ -224,7 +143,3 @@ def print_outcome(study_dir: Path, outcome) -> None:
         own = "  (bioswim's own check)" if claim["kind"] == "bioswim" else ""
         print(f"  {claim['verdict'].upper():<12}  {claim['id']:<{width}}  {claim['text']}{own}")
     print(f"report: {study_dir / 'report.md'}")
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,6 +1,6 @@
 """`bioswim fit fin|thrust|drag|synthesize`: from recorded tables to fit.json, robot.yaml and a figure.
 
-Its parser is in bioswim/fit/parser.py, so that the CLI imports this (and lmfit) only for `bioswim fit`.
+Its parser is in bioswim/cli/fit_parser.py, so that the CLI imports this (and lmfit) only for `bioswim fit`.
 """
 
 from __future__ import annotations

@@ -8,21 +8,20 @@ from pathlib import Path
 
 import yaml
 from hydra import compose, initialize_config_dir
-from hydra._internal.config_loader_impl import get_overrides_dirname
-from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.override_parser.types import Override
 from hydra.errors import ConfigCompositionException, HydraException, MissingConfigException, OverrideParseException
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from bioswim.compose import JobComposer, parse_all, parse_override
 from bioswim.config import COMPONENTS, CONF_DIR, validate_run_config
 from bioswim.errors import ConfigError
 from bioswim.records import PLAN, STUDY_COPY, write_atomic
-from bioswim.study_spec import StudySpec, find_study, hydra_value, load_study
+from bioswim.sweep.compose import JobComposer, parse_all, parse_override
+from bioswim.sweep.hydra_private import BasicSweeper, get_overrides_dirname
+from bioswim.sweep.study_spec import StudySpec, find_study, hydra_value, load_study
 
-GROUPS = ("robot", "task", "algo", "profile")
+GROUPS = ("robot", "task", "algo", "evaluate", "profile")
 
 
 @dataclass

@@ -114,7 +114,7 @@ class Profile(Strict):
 
 
 class StudySpec(Strict):
-    """One paper experiment: which robot, task and algo, what it sweeps, what it claims."""
+    """One paper experiment: which robot, task, algo and evaluation, what it sweeps, what it claims."""
 
     name: str
     paper: str
@@ -123,6 +123,8 @@ class StudySpec(Strict):
     robot: str
     task: str
     algo: str
+    evaluate: str = "none"  # what a finished run is measured against (conf/evaluate/)
+    runtime: str | None = None  # how long the full profile takes on the README's reference machine
     overrides: dict[str, Scalar | list[Scalar]] = {}
     sweep: dict[str, list[Scalar]] = {}
     seeds: list[int] = [0]
@@ -184,7 +186,7 @@ class StudySpec(Strict):
 
     def fixed_overrides(self) -> dict[str, str]:
         """The study's config-group choices and fixed values as Hydra override values."""
-        fixed = {"robot": self.robot, "task": self.task, "algo": self.algo}
+        fixed = {"robot": self.robot, "task": self.task, "algo": self.algo, "evaluate": self.evaluate}
         fixed.update({key: hydra_value(value) for key, value in self.overrides.items()})
         return fixed
 

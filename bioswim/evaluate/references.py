@@ -1,0 +1,136 @@
+"""What a finished run is measured against: a study chooses one (`evaluate: NAME`, from `conf/evaluate/`).
+
+Each reference is called after the run's algorithm, with a copy of the task as it was built, the run's
+metrics and a function giving the run's policy afresh (`algo.load_policy`); it returns metrics added to the
+run's and tables written beside its own (`reference.csv`, `cross_eval.csv`, ...).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Annotated, Any
+
+import numpy as np
+from pydantic import Field
+
+from bioswim.control.waveform import unit_wave
+from bioswim.evaluate.episodes import best_loop, run_episode, try_loops
+from bioswim.tasks.base import Metrics, Policy, Tables
+
+Frequency = Annotated[float, Field(gt=0, le=100)]
+PolicyFactory = Callable[[], Policy]
+
+
+def square_wave_sweep(task, frequencies_hz: list[float]) -> dict[str, np.ndarray]:
+    """Mean speed of the task under square waves of amplitude Φ at each frequency (the open-loop reference)."""
+    times = task.command_times()
+    speeds = [task.evaluate_open_loop(unit_wave("square", f * times))[0]["mean_speed"] for f in frequencies_hz]
+    return {"frequency_hz": np.asarray(frequencies_hz, dtype=float), "mean_speed": np.asarray(speeds)}
+
+
+def compare_to_square_sweep(mean_speed_m_s: float, frequency_hz: float, sweep: dict[str, np.ndarray]) -> dict:
+    """A learned gait against the best square wave of a sweep of the same task: speed and frequency ratios."""
+    speeds = np.asarray(sweep["mean_speed"], dtype=float)
+    best = int(np.argmax(speeds))
+    best_frequency = float(np.asarray(sweep["frequency_hz"], dtype=float)[best])
+    return {
+        "best_square_speed": float(speeds[best]),
+        "best_square_frequency_hz": best_frequency,
+        "speed_ratio_to_best_square": float(mean_speed_m_s / speeds[best]),
+        "frequency_ratio_to_best_square": float(frequency_hz / best_frequency),
+    }
+
+
+class SquareWaves:
+    """The fish's learned gait against the best square wave of the very same task (episode, window, Φ)."""
+
+    def __init__(self, frequencies_hz: Annotated[list[Frequency], Field(min_length=1)]) -> None:
+        self.frequencies_hz = list(frequencies_hz)
+
+    def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
+        """Speed and frequency ratios to the best square wave, and the sweep as the `reference` table."""
+        del make_policy  # the learned episode's speed and frequency are in its metrics
+        reference = square_wave_sweep(task, self.frequencies_hz)
+        comparison = compare_to_square_sweep(metrics["mean_speed"], metrics["dominant_frequency_hz"], reference)
+        return comparison, {"reference": reference}
+
+
+def gait_comparison(metrics: Metrics, gait: Metrics) -> dict[str, float]:
+    """A learned episode's pitch range and speed against the plain gait's."""
+    return {
+        "gait_pitch_min_deg": gait["pitch_min_deg"],
+        "gait_pitch_max_deg": gait["pitch_max_deg"],
+        "pitch_range_ratio_to_gait": metrics["pitch_range_deg"] / gait["pitch_range_deg"],
+        "speed_ratio_to_gait": metrics["mean_forward_speed"] / gait["mean_forward_speed"],
+    }
+
+
+class PlainGait:
+    """The beaver's learned pitch against its plain paddling gait on the same task (seed 000, Fig. 11)."""
+
+    def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
+        """Pitch range and speed ratios to the plain gait, and the gait's episode as the `reference` table."""
+        del make_policy  # the learned episode's metrics are given
+        gait, series = run_episode(task, lambda observation: None)
+        return gait_comparison(metrics, gait), {"reference": series}
+
+
+class GaitAndTrim:
+    """The learned pitch against the plain gait and the best constant loop: the `controllers` table, one row each.
+
+    With `summary_rows: controllers` a study gets one summary row per controller (gait only, best constant, learned).
+    """
+
+    def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
+        """The plain gait's comparison, the best constant loop, and the three controllers side by side."""
+        del make_policy  # the learned episode's metrics are given
+        gait, series = run_episode(task, lambda observation: None)
+        best_action, best, _ = best_loop(try_loops(task, range(task.action_space.n)))
+        rows = {"gait_only": gait, "best_constant": best, "learned": metrics}
+        names = ("pitch_min_deg", "pitch_max_deg", "pitch_range_deg", "in_band_fraction", "steps_to_stable", "stable",
+                 "mean_forward_speed")  # fmt: skip
+        table = {"controller": np.array(list(rows))}
+        table.update({name: np.array([row[name] for row in rows.values()]) for name in names})
+        table["action"] = np.array([-1, best_action, -1])
+        comparison = {**gait_comparison(metrics, gait), "best_constant_action": best_action}
+        return comparison, {"reference": series, "controllers": table}
+
+
+class Terrains:
+    """The hexapod's policy walked on every terrain, `episodes` terrains (seeds) each (seed 002, Table 1)."""
+
+    def __init__(
+        self,
+        roughness_h: Annotated[list[Annotated[float, Field(ge=0)]], Field(min_length=1)],
+        episodes: Annotated[int, Field(ge=1)] = 3,
+        first_seed: Annotated[int, Field(ge=0)] = 1000,
+    ) -> None:
+        self.roughness_h = list(roughness_h)
+        self.episodes = episodes
+        self.first_seed = first_seed
+
+    def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
+        """The mean distance on each terrain, and the `cross_eval` table (a study with `summary_rows: cross_eval`).
+
+        One row per (terrain, episode), with the terrain the policy was trained on.
+        """
+        del metrics  # the cross-evaluation walks the policy itself
+        trained_h = float(task.robot.terrain_roughness_h)
+        trained_seed = task.robot.terrain_seed
+        rows: dict[str, list[Any]] = {"eval_roughness_h": [], "episode": [], "distance_m": [], "flipped": []}
+        for roughness in self.roughness_h:
+            for episode in range(self.episodes):
+                task.robot.set_terrain(roughness, self.first_seed + episode)
+                result, _ = run_episode(task, make_policy(), seed=episode)
+                rows["eval_roughness_h"].append(roughness)
+                rows["episode"].append(episode)
+                rows["distance_m"].append(result["distance_m"])
+                rows["flipped"].append(result["flipped"])
+        task.robot.set_terrain(trained_h, trained_seed)
+        table = {name: np.asarray(values, dtype=float) for name, values in rows.items()}
+        table["train_roughness_h"] = np.full(len(table["episode"]), trained_h)
+        distances = table["distance_m"]
+        summary = {
+            f"distance_on_{h:g}h_m": float(np.mean(distances[table["eval_roughness_h"] == h])) for h in self.roughness_h
+        }
+        return summary, {"cross_eval": table}

@@ -1,0 +1,122 @@
+"""The manager the CLI is a thin layer over: plan a study's sweep, lock its folder, launch it, aggregate it.
+
+`StudyRunner.run` is `bioswim run`, `StudyRunner.reproduce` is `bioswim reproduce`. A launcher whose workers
+take long to start offers a `warm_up(hydra_overrides)` context (bioswim's joblib launcher starts its workers
+there), and the runner holds it open while the plan validates every job.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+from omegaconf import OmegaConf
+
+from bioswim.config import CONF_DIR, import_target
+from bioswim.errors import ConfigError
+from bioswim.lock import study_lock
+from bioswim.provenance import PROVENANCE, now, provenance
+from bioswim.records import settle_stale_runs, write_atomic
+from bioswim.study import StudyOutcome, aggregate
+from bioswim.sweep.plan import SweepPlan, plan_sweep
+from bioswim.sweep.study_spec import list_studies, load_study
+
+
+class StudyRunner:
+    """Runs studies from Hydra overrides (`study=NAME key=value ...`) into their study folders."""
+
+    def __init__(self, config_dirs: list[Path], rerun_stale: bool = False) -> None:
+        self.config_dirs = list(config_dirs)
+        self.rerun_stale = rerun_stale  # run again the finished runs of another commit (else: keep, and say so)
+
+    def plan(self, overrides: list[str]) -> SweepPlan:
+        """The study's sweep with every job validated; the chosen launcher warms up meanwhile."""
+        config_dirs = self.config_dirs + searchpath_dirs(overrides)
+        plan = plan_sweep(overrides, config_dirs, validate=False)
+        with launcher_warm_up(plan.hydra_overrides):
+            plan.validate(config_dirs)
+        return plan
+
+    def run(self, overrides: list[str], command: list[str]) -> tuple[StudyOutcome, Path]:
+        """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""
+        config_dirs = self.config_dirs + searchpath_dirs(overrides)
+        plan = self.plan(overrides)
+        with study_lock(plan.sweep_dir):
+            settle_stale_runs(plan.sweep_dir, plan.run_names, self.rerun_stale)
+            plan.write(command)
+            started = now()
+            record = plan.sweep_dir / PROVENANCE
+            write_atomic(record, json.dumps(provenance(command, started), indent=1) + "\n")
+            launch_hydra(plan.hydra_argv(), config_dirs[:1])
+            write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
+            return aggregate(plan.sweep_dir), plan.sweep_dir
+
+    def reproduce(
+        self, names: list[str], profile: str, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]
+    ) -> tuple[list[dict], bool]:
+        """Run the named studies (default: every one) at a profile, each into outputs/: their results, all ok."""
+        known = list_studies(self.config_dirs)
+        unknown = [name for name in names if name not in known]
+        if unknown:
+            raise ConfigError(f"unknown study {unknown[0]!r}; allowed: {', '.join(known)}")
+        specs = [load_study(known[name]) for name in (names or known)]
+        missing = [s.name for s in specs if profile != "full" and profile not in s.profiles]
+        if missing:
+            raise ConfigError(f"profile={profile}: study {missing[0]} has no such profile; name the studies that do")
+        results, all_ok = [], True
+        for spec in specs:
+            folder = outputs / (spec.name if profile == "full" else f"{spec.name}-{profile}")
+            overrides = [f"study={spec.name}", f"profile={profile}", f"hydra.sweep.dir={folder}"]
+            outcome, study_dir = self.run(overrides, ["bioswim", "run", *overrides])
+            on_outcome(study_dir, outcome)
+            all_ok = all_ok and outcome.all_ok()
+            results.append(
+                {
+                    "spec": spec,
+                    "folder": study_dir,
+                    "claims": outcome.claims,
+                    "counts": outcome.counts_text(),
+                    "deviations": outcome.deviations,
+                }
+            )
+        return results, all_ok
+
+
+def launcher_warm_up(hydra_overrides: list[str]) -> contextlib.AbstractContextManager:
+    """The chosen launcher's `warm_up(hydra_overrides)` context, where its class offers one; else a no-op."""
+    chosen = [line.split("=", 1)[1] for line in hydra_overrides if line.startswith("hydra/launcher=")]
+    name = chosen[-1] if chosen else "local"
+    entry = CONF_DIR / "hydra" / "launcher" / f"{name}.yaml"
+    if not entry.is_file():  # a launcher of another config folder or plugin: it starts its own way
+        return contextlib.nullcontext()
+    target = OmegaConf.load(entry).get("_target_")  # none in an entry that extends a plugin's (slurm)
+    warm_up = getattr(import_target(target), "warm_up", None) if target else None
+    return warm_up(hydra_overrides) if warm_up is not None else contextlib.nullcontext()
+
+
+def searchpath_dirs(overrides: list[str]) -> list[Path]:
+    """Folders named in a `hydra.searchpath=[file://...]` override, where user studies may live too."""
+    for line in overrides:
+        if line.startswith("hydra.searchpath="):
+            items = line.split("=", 1)[1].strip("[]").split(",")
+            return [Path(item.strip().removeprefix("file://")) for item in items if item.strip().startswith("file://")]
+    return []
+
+
+def launch_hydra(hydra_argv: list[str], config_dirs: list[Path]) -> None:
+    """Run Hydra's multirun over execute_run with this command line."""
+    import hydra
+
+    from bioswim.run import execute_run
+
+    entry = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(execute_run)
+    extra = ["--config-dir", str(config_dirs[0])] if config_dirs else []
+    saved = sys.argv
+    sys.argv = ["bioswim", *extra, *hydra_argv]
+    try:
+        entry()
+    finally:
+        sys.argv = saved

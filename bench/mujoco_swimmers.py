@@ -12,6 +12,7 @@ import mujoco
 import numpy as np
 
 from bioswim.algos.cpg_search import CPGSearch
+from bioswim.evaluate.open_loop import ubot_batch
 from bioswim.robots.fish_mujoco import FishMujoco
 from bioswim.robots.ubot import UBot
 from bioswim.tasks.swim_speed import SwimSpeed
@@ -68,9 +69,7 @@ def pgpe_episode() -> dict[str, float]:
     points = np.tile(learner.to_search(np.array(INITIAL_VECTOR)), (15, 1)) + 0.1 * rng.standard_normal((15, 8))
     voltages = learner.normalized_voltages(task, learner.to_vector(points))
     held = np.repeat(voltages * task.robot.voltage_limit_v, task.nstep, axis=1)
-    episode = best_time(
-        lambda: task.evaluate_open_loop_batch(learner.normalized_voltages(task, learner.to_vector(points))), 3
-    )
+    episode = best_time(lambda: ubot_batch(task, learner.normalized_voltages(task, learner.to_vector(points))), 3)
     cpg = best_time(lambda: learner.normalized_voltages(task, learner.to_vector(points)), 3)
     one = best_time(lambda: task.robot.rollout(held, threads=1), 3)
     two = best_time(lambda: task.robot.rollout(held, threads=2), 3)

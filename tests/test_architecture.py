@@ -16,11 +16,14 @@ LAYERS = [
     {"errors"},
     {"provenance", "config", "lock"},
     {"records", "deviations"},
-    {"analysis", "learn", "robots"},  # statistics and claims; pure learners; the physics
-    {"control"},
-    {"tasks", "fit"},
-    {"evaluate"},
+    {"robots"},  # physics only
+    {"tasks"},
+    {"control"},  # pure controllers
+    {"learn"},  # pure learners in SB3's style
+    {"fit"},
+    {"evaluate"},  # below algos (DESIGN.md lists it above): every algorithm runs its episodes through it
     {"algos"},
+    {"analysis"},
     {"sweep"},
     {"run"},
     {"render", "report"},
@@ -100,7 +103,8 @@ def test_the_check_names_an_upward_import_and_passes_a_downward_one():
     assert violations("robots", ["bioswim.tasks.swim_speed"]) == ["robots → tasks (bioswim.tasks.swim_speed)"]
     assert violations("evaluate", ["bioswim.algos.open_loop"]) == ["evaluate → algos (bioswim.algos.open_loop)"]
     assert violations("tasks", ["bioswim.tasks.gait_metrics", "bioswim.robots.fish_ode", "numpy"]) == []
-    assert violations("learn", ["bioswim.tasks.swim_speed"]) != []  # learners are pure: no task, no run layer
+    assert violations("learn", ["bioswim.algos.sb3"]) != []  # learners are pure: nothing of the run layer
+    assert violations("tasks", ["bioswim.control.paddling"]) != []  # a task is given its gait, never builds one
     assert violations("control", ["hydra_plugins.bioswim_plugins.launcher"]) != []
 
 

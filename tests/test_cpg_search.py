@@ -6,6 +6,7 @@ import pytest
 from bioswim.algos.cpg_search import CPGSearch, parameter_names
 from bioswim.cli import main
 from bioswim.evaluate.episodes import run_episode
+from bioswim.evaluate.open_loop import ubot_batch
 from bioswim.robots.ubot import UBot
 from bioswim.tasks.ubot_swim import UBotSwim
 
@@ -49,7 +50,7 @@ def test_voltages_are_the_cpg_sampled_each_control_step_and_within_the_limit():
 def test_the_batched_swim_equals_the_stepped_swim():
     task = short_task()
     voltages = search().normalized_voltages(task, np.array([VECTOR]))[0]
-    (batch,), (batch_series,) = task.evaluate_open_loop_batch(voltages[None])
+    (batch,), (batch_series,) = ubot_batch(task, voltages[None])
     commands = iter(voltages)
     stepped, stepped_series = run_episode(task, lambda observation: next(commands))
     for name, value in batch.items():

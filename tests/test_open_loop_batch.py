@@ -6,6 +6,7 @@ import pytest
 
 from bioswim.algos.open_loop import Waveform, WaveformSweep
 from bioswim.cli import main
+from bioswim.evaluate.open_loop import swim_batch, swim_episode
 from bioswim.records import write_series
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.gait_metrics import fundamental, is_backward_travelling_wave, phase_lags
@@ -57,9 +58,9 @@ def test_a_batch_gives_what_each_episode_gives_alone():
     fish = task()
     waves = [Waveform("square", 1.4), Waveform("sine", 0.6), Waveform("triangle", 3.0)]
     commands = np.stack([w.normalized_commands(fish.command_times()) for w in waves], axis=1)
-    batch_metrics, batch_series = fish.evaluate_open_loop_batch(commands)
+    batch_metrics, batch_series = swim_batch(fish, commands)
     for b, wave in enumerate(waves):
-        alone_metrics, alone_series = fish.evaluate_open_loop(wave.normalized_commands(fish.command_times()))
+        alone_metrics, alone_series = swim_episode(fish, wave.normalized_commands(fish.command_times()))
         assert batch_metrics[b] == pytest.approx(alone_metrics, rel=1e-9, abs=1e-12)
         for name, column in alone_series.items():
             np.testing.assert_allclose(batch_series[b][name], column, rtol=1e-9, atol=1e-12)
@@ -109,15 +110,3 @@ def test_phase_lags_wrap_and_decide_a_travelling_wave():
     assert is_backward_travelling_wave(np.array([0.1, 0.2, 0.3, 0.45]))
     assert not is_backward_travelling_wave(np.array([0.4, 0.3, 0.2, 0.1]))  # tail to head
     assert not is_backward_travelling_wave(np.array([0.1, 0.1, 0.1, 0.1]))  # standing
-
-
-def test_bootstrap_interval_covers_the_mean_and_shrinks_with_more_seeds():
-    from bioswim.analysis.statistics import bootstrap_ci
-
-    rng = np.random.default_rng(0)
-    few, many = rng.normal(1.0, 0.5, 3), rng.normal(1.0, 0.5, 300)
-    (low_few, high_few), (low_many, high_many) = bootstrap_ci(few), bootstrap_ci(many)
-    assert low_few <= few.mean() <= high_few
-    assert high_many - low_many < high_few - low_few
-    assert low_many < 1.0 < high_many
-    assert bootstrap_ci(np.array([2.0])) == (2.0, 2.0)  # one seed: nothing to resample

@@ -19,6 +19,7 @@ from pydantic import Field
 
 from bioswim.control.matsuoka import MatsuokaCPG, cpg_parameters
 from bioswim.errors import ConfigError
+from bioswim.evaluate.open_loop import ubot_batch
 from bioswim.learn.pgpe import PGPE
 
 Positive = Annotated[float, Field(gt=0)]
@@ -140,7 +141,7 @@ class CPGSearch:
         while search.episodes < self.max_episodes and not search.converged:
             points = search.ask(rng)
             vectors = self.to_vector(points)
-            metrics, _ = task.evaluate_open_loop_batch(self.normalized_voltages(task, vectors))
+            metrics, _ = ubot_batch(task, self.normalized_voltages(task, vectors))
             rewards = np.array([m["mean_speed"] for m in metrics])
             stats = search.tell(points, rewards)
             episodes.append(self.episode_row(search, rewards, stats))
@@ -148,7 +149,7 @@ class CPGSearch:
                 samples.append({"episode": stats["episode"], "sample": i, "reward_m_s": reward, **self.named(vector)})
         final = self.to_vector(search.mean)
         (Path(run_dir) / LEARNED).write_text(json.dumps(self.named(final), indent=1) + "\n")
-        (metrics,), (gait,) = task.evaluate_open_loop_batch(self.normalized_voltages(task, final[None]))
+        (metrics,), (gait,) = ubot_batch(task, self.normalized_voltages(task, final[None]))
         first_speed = episodes[0]["mean_reward_m_s"]
         result = {
             "tail": task.robot.tail_shape,
@@ -163,7 +164,7 @@ class CPGSearch:
         }
         if self.steady_swim_s > task.episode_steps * task.control_dt_s:
             steady = task.lengthened(self.steady_swim_s)
-            (long_swim,), _ = steady.evaluate_open_loop_batch(self.normalized_voltages(steady, final[None]))
+            (long_swim,), _ = ubot_batch(steady, self.normalized_voltages(steady, final[None]))
             result["steady_speed_mm_s"] = 1e3 * long_swim["mean_speed"]
         columns = {name: np.array([row[name] for row in episodes]) for name in episodes[0]}
         sample_columns = {name: np.array([row[name] for row in samples]) for name in samples[0]}

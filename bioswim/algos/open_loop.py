@@ -18,6 +18,7 @@ from bioswim.algos.base import Metrics, Tables
 from bioswim.control.waveform import Shape, unit_wave
 from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import best_loop, run_episode, try_loops
+from bioswim.evaluate.open_loop import swim_batch, swim_episode
 from bioswim.tasks.pitch_hold import ACTIONS
 
 CHOSEN = "action.json"  # a ConstantAction run's chosen loop, for replaying it
@@ -43,7 +44,7 @@ class Waveform:
     def execute(self, task, seed: int, run_dir) -> tuple[Metrics, Tables]:
         """Drive the task open loop for one episode: its metrics and its time series (metrics.csv)."""
         del seed, run_dir  # an open-loop wave is deterministic and saves nothing of its own
-        metrics, series = task.evaluate_open_loop(self.normalized_commands(task.command_times()))
+        metrics, series = swim_episode(task, self.normalized_commands(task.command_times()))
         return metrics, {"metrics": series}
 
     def load_policy(self, task, run_dir):
@@ -77,7 +78,7 @@ class WaveformSweep:
         commands = np.stack(
             [Waveform(shape, f, self.phase_deg).normalized_commands(times) for shape, f in self.points], axis=1
         )
-        metrics, series = task.evaluate_open_loop_batch(commands)
+        metrics, series = swim_batch(task, commands)
         shapes = np.array([shape for shape, _ in self.points])
         frequencies = np.array([f for _, f in self.points])
         sweep = {"waveform": shapes, "frequency_hz": frequencies}

@@ -15,6 +15,7 @@ from pydantic import Field
 
 from bioswim.control.waveform import unit_wave
 from bioswim.evaluate.episodes import best_loop, run_episode, try_loops
+from bioswim.evaluate.open_loop import swim_episode
 from bioswim.tasks.base import Metrics, Policy, Tables
 
 Frequency = Annotated[float, Field(gt=0, le=100)]
@@ -24,7 +25,7 @@ PolicyFactory = Callable[[], Policy]
 def square_wave_sweep(task, frequencies_hz: list[float]) -> dict[str, np.ndarray]:
     """Mean speed of the task under square waves of amplitude Φ at each frequency (the open-loop reference)."""
     times = task.command_times()
-    speeds = [task.evaluate_open_loop(unit_wave("square", f * times))[0]["mean_speed"] for f in frequencies_hz]
+    speeds = [swim_episode(task, unit_wave("square", f * times))[0]["mean_speed"] for f in frequencies_hz]
     return {"frequency_hz": np.asarray(frequencies_hz, dtype=float), "mean_speed": np.asarray(speeds)}
 
 

@@ -30,7 +30,6 @@ from bioswim.tasks.control_steps import substeps
 Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
 ACTIONS = 10  # the action loops of eq. 16
-PITCH_SERIES = ("step", "t_s", "action", "pitch_deg", "forward_speed", "x_m", "reward")  # an episode's columns
 HISTORY = 5  # steps of the reward's and pitch's history (eq. 13, 14) and of on_goal
 
 
@@ -151,8 +150,10 @@ class PitchHold(gym.Env):
         angles = self.robot.joint_angles()
         return np.array([*angles, self.robot.pitch(), float(self._done), float(on_goal)], dtype=np.float32)
 
-    def episode_record(self) -> PitchRecord:
+    def episode_record(self):
         """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        from bioswim.tasks.episode_records import PitchRecord
+
         return PitchRecord(self)
 
     def episode_metrics(self, series: dict[str, np.ndarray]) -> dict[str, Any]:
@@ -172,31 +173,6 @@ class PitchHold(gym.Env):
             "mean_forward_speed": float(series["x_m"][-1] / duration),
             "episode_steps": float(len(pitch)),
         }
-
-
-class PitchRecord:
-    """One episode of the beaver: each step's loop, pitch, speed, progress and reward, then its pitch metrics."""
-
-    def __init__(self, task: PitchHold) -> None:
-        self.task = task
-        self.start_x = float(task.robot.position()[0])
-        self.rows: dict[str, list[float]] = {name: [] for name in PITCH_SERIES}
-
-    def add(self, action, reward: float, info: dict) -> None:
-        """Record one control step (action None: the plain gait, recorded as −1)."""
-        rows, robot, step = self.rows, self.task.robot, len(self.rows["step"]) + 1
-        rows["step"].append(step)
-        rows["t_s"].append(step * self.task.control_dt_s)
-        rows["action"].append(-1 if action is None else int(action))
-        rows["pitch_deg"].append(info["pitch_deg"])
-        rows["forward_speed"].append(robot.forward_speed())
-        rows["x_m"].append(float(robot.position()[0]) - self.start_x)
-        rows["reward"].append(reward)
-
-    def result(self) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-        """The episode's pitch metrics and its series."""
-        series = {name: np.asarray(values, dtype=float) for name, values in self.rows.items()}
-        return self.task.episode_metrics(series), series
 
 
 def steps_to_stable(inside: np.ndarray, run: int = HISTORY) -> int | None:

@@ -7,16 +7,16 @@ import gymnasium as gym
 ENVS = {
     "bioswim/FishSpeed-v0": {
         "entry_point": "bioswim.tasks.swim_speed:make_fish_speed",
-        "vector_entry_point": "bioswim.tasks.swim_speed:make_fish_speed_vector",
+        "vector_entry_point": "bioswim.tasks.swim_speed_vector:make_fish_speed_vector",
     },
     "bioswim/FishSpeedDiscrete-v0": {
         "entry_point": "bioswim.tasks.swim_speed:make_fish_speed",
-        "vector_entry_point": "bioswim.tasks.swim_speed:make_fish_speed_vector",
+        "vector_entry_point": "bioswim.tasks.swim_speed_vector:make_fish_speed_vector",
         "kwargs": {"action": "discrete"},
     },
     "bioswim/FishSpeedPixels-v0": {
         "entry_point": "bioswim.tasks.swim_speed:make_fish_speed",
-        "vector_entry_point": "bioswim.tasks.swim_speed:make_fish_speed_vector",
+        "vector_entry_point": "bioswim.tasks.swim_speed_vector:make_fish_speed_vector",
         "kwargs": {"observation": "pixels"},
     },
 }

@@ -7,13 +7,10 @@ from typing import Annotated, Any, Literal
 
 import gymnasium as gym
 import numpy as np
-from gymnasium.vector import AutoresetMode, VectorEnv
-from gymnasium.vector.utils import batch_space
 from pydantic import Field
 
 from bioswim.errors import ConfigError
-from bioswim.robots.divergence import Diverged
-from bioswim.robots.fish_ode import BatchIntegrator, FishODE
+from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.control_steps import command_times, control_times, substeps
 from bioswim.tasks.fish_drawing import FishDrawing
 from bioswim.tasks.gait_metrics import bang_bang_fraction, dominant_frequency, mean_speed
@@ -149,41 +146,10 @@ class SwimSpeed(gym.Env):
         state = (r.position(), r.forward_speed(), r.fin_angle(), r.fin_rate())
         return np.array(state + (self._command,) * self.observes_command, dtype=np.float32)
 
-    def evaluate_open_loop(self, normalized_commands: np.ndarray) -> tuple[dict[str, float], dict[str, np.ndarray]]:
-        """Run one episode under a fixed command sequence in [−1, 1]: metrics and a decimated time series."""
-        commands = np.clip(np.asarray(normalized_commands, dtype=float), -1.0, 1.0)
-        robot = self.robot
-        robot.reset()
-        readouts = [getattr(robot, name) for name in robot.READOUTS]
-        states = np.empty((len(commands), len(readouts)))
-        for i, command in enumerate((commands * self.amplitude_rad).tolist()):
-            robot.step(command, self.nstep)
-            states[i] = [read() for read in readouts]
-        return self.episode_metrics(commands, states), self.episode_series(commands, states)
-
-    def evaluate_open_loop_batch(
-        self, normalized_commands: np.ndarray
-    ) -> tuple[list[dict[str, float]], list[dict[str, np.ndarray]]]:
-        """Run B episodes at once under command sequences (T, B) in [−1, 1]: metrics and series of each.
-
-        The robot simulates the batch on its own batched path (numpy for the ODE fish, `mujoco.rollout` on
-        several threads for the MuJoCo fish); a column gives what `evaluate_open_loop` gives for it.
-        """
-        commands = np.clip(np.asarray(normalized_commands, dtype=float), -1.0, 1.0)
-        out = self.robot.simulate_batch(commands * self.amplitude_rad, self.nstep)
-        names = self.robot.READOUTS
-        states = np.stack([out[name] for name in names], axis=-1)  # (T, B, readouts)
-        bound = self.robot.speed_bound_m_s
-        metrics, series = [], []
-        for b in range(commands.shape[1]):
-            if not np.all(np.abs(out["forward_speed"][:, b]) <= bound):
-                raise Diverged(f"episode {b} of the batch: a forward speed left the bound ±{bound} m/s")
-            metrics.append(self.episode_metrics(commands[:, b], states[:, b]))
-            series.append(self.episode_series(commands[:, b], states[:, b]))
-        return metrics, series
-
-    def episode_record(self) -> SwimRecord:
+    def episode_record(self):
         """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        from bioswim.tasks.episode_records import SwimRecord
+
         return SwimRecord(self)
 
     def episode_metrics(self, commands: np.ndarray, states: np.ndarray) -> dict[str, float]:
@@ -221,99 +187,13 @@ class SwimSpeed(gym.Env):
         columns.update({name: states[keep, k] for k, name in enumerate(self.robot.READOUTS)})
         return columns
 
-    def vectorized(self, num_envs: int) -> SwimSpeedVector | None:
-        """This task for num_envs fish at once on the batched numpy path; None for a robot without one."""
+    def vectorized(self, num_envs: int):
+        """This task for num_envs fish at once on the batched numpy path (a Gymnasium VectorEnv); None without one."""
+        from bioswim.tasks.swim_speed_vector import SwimSpeedVector
+
         return SwimSpeedVector(self, num_envs) if isinstance(self.robot, FishODE) else None
-
-
-class SwimRecord:
-    """One episode of the fish: each step's command φc / Φ and the robot's readouts, then its metrics."""
-
-    def __init__(self, task: SwimSpeed) -> None:
-        self.task = task
-        self.readouts = [getattr(task.robot, name) for name in task.robot.READOUTS]
-        self.commands: list[float] = []
-        self.states: list[list[float]] = []
-
-    def add(self, action, reward: float, info: dict) -> None:
-        """Record one control step: the command the action asked for, and the readouts after it."""
-        del reward, info
-        self.commands.append(self.task.normalized_command(action))
-        self.states.append([read() for read in self.readouts])
-
-    def result(self) -> tuple[dict[str, float], dict[str, np.ndarray]]:
-        """The episode's metrics and its series at every control step."""
-        commands = np.asarray(self.commands, dtype=float)
-        states = np.asarray(self.states, dtype=float).reshape(len(commands), len(self.readouts))
-        return self.task.episode_metrics(commands, states), self.task.episode_series(commands, states, every=1)
-
-
-class SwimSpeedVector(VectorEnv):
-    """Many ODE fish in the speed task on the batched numpy path; all episodes start and end together."""
-
-    metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
-
-    def __init__(self, task: SwimSpeed, num_envs: int) -> None:
-        self.task = task
-        self.num_envs = num_envs
-        self.single_observation_space = task.observation_space
-        self.single_action_space = task.action_space
-        self.observation_space = batch_space(task.observation_space, num_envs)
-        self.action_space = batch_space(task.action_space, num_envs)
-        self._limit = task.robot.command_limit_rad
-        self._speed_bound = task.robot.speed_bound_m_s
-        self._reset_state()
-
-    def _reset_state(self) -> None:
-        self._fish = BatchIntegrator(self.task.robot.coefficients, self.num_envs)
-        self._reward = SpeedOverWindow(self.task.reward_window_steps, self.task.control_dt_s, self.num_envs)
-        self._commands = np.zeros(self.num_envs)  # φc / Φ held over the last step
-        self._ended = False
-
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        """Start every episode with the fish at rest."""
-        super().reset(seed=seed)
-        self._reset_state()
-        return self._observations(), {}
-
-    def step(self, actions):
-        """Hold φc = a Φ for one control step in every env; the step after the episode's end resets them."""
-        if self._ended:
-            observations, info = self.reset()
-            zeros = np.zeros(self.num_envs, dtype=bool)
-            return observations, np.zeros(self.num_envs), zeros, zeros.copy(), info
-        task = self.task
-        if task.discrete:
-            commands = DISCRETE_COMMANDS[np.asarray(actions, dtype=int).reshape(self.num_envs)]
-        else:
-            commands = np.clip(np.asarray(actions, dtype=float).reshape(self.num_envs), -1.0, 1.0)
-        self._commands = commands
-        commands = np.clip(commands * task.amplitude_rad, -self._limit, self._limit)
-        with np.errstate(over="ignore", invalid="ignore"):
-            for _ in range(task.nstep):
-                self._fish.step(commands)
-        if not np.all(np.abs(self._fish.speed) <= self._speed_bound):
-            raise Diverged(f"a forward speed left the bound ±{self._speed_bound} m/s or is not finite")
-        rewards = self._reward.reward(self._fish.position.copy())
-        self._ended = self._reward.count >= task.episode_steps
-        terminated = np.zeros(self.num_envs, dtype=bool)
-        truncated = np.full(self.num_envs, self._ended)
-        return self._observations(), rewards, terminated, truncated, {}
-
-    def _observations(self) -> np.ndarray:
-        fish = self._fish
-        drawing = self.task.drawing
-        if drawing is not None:
-            return np.stack([drawing.draw(x, a) for x, a in zip(fish.position, fish.fin, strict=True)])
-        state = [fish.position, fish.speed, fish.fin, fish.fin_rate] + [self._commands] * self.task.observes_command
-        return np.stack(state, axis=1).astype(np.float32)
 
 
 def make_fish_speed(robot: dict[str, Any] | None = None, **task: Any) -> SwimSpeed:
     """Gymnasium entry point: the ODE fish with the given robot parameters, in the speed task."""
     return SwimSpeed(FishODE(**(robot or {})), **task)
-
-
-def make_fish_speed_vector(num_envs: int = 1, robot: dict[str, Any] | None = None, **task: Any) -> SwimSpeedVector:
-    """Gymnasium vector entry point: num_envs fish on the batched numpy path."""
-    return SwimSpeedVector(make_fish_speed(robot, **task), num_envs)

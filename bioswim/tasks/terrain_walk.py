@@ -89,42 +89,8 @@ class TerrainWalk(gym.Env):
         out[7 + joints :] = robot.foot_contacts()
         return out
 
-    def episode_record(self) -> WalkRecord:
+    def episode_record(self):
         """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
+        from bioswim.tasks.episode_records import WalkRecord
+
         return WalkRecord(self)
-
-
-class WalkRecord:
-    """One walk of the hexapod: each step's body position from the start, legs lifted and reward; the distance."""
-
-    def __init__(self, task: TerrainWalk) -> None:
-        self.task = task
-        self.start = task.robot.body_position().copy()
-        self.rows: dict[str, list[float]] = {
-            name: [] for name in ("step", "x_m", "y_m", "z_m", "legs_lifted", "reward")
-        }
-        self.flipped = False
-
-    def add(self, action, reward: float, info: dict) -> None:
-        """Record one control step."""
-        del action
-        rows = self.rows
-        position = self.task.robot.body_position()
-        for name, value in zip(
-            ("step", "x_m", "y_m", "z_m"), (len(rows["step"]) + 1, *(position - self.start)), strict=True
-        ):
-            rows[name].append(float(value))
-        rows["legs_lifted"].append(info["legs_lifted"])
-        rows["reward"].append(reward)
-        self.flipped = self.task.robot.is_flipped()
-
-    def result(self) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-        """The distance covered, the tripod share, whether it flipped, and the series."""
-        series = {name: np.asarray(values, dtype=float) for name, values in self.rows.items()}
-        metrics = {
-            "distance_m": float(series["x_m"][-1]),
-            "tripod_fraction": float(np.mean(series["legs_lifted"] == 3)),
-            "flipped": self.flipped,
-            "terrain_roughness_h": float(self.task.robot.terrain_roughness_h),
-        }
-        return metrics, series

@@ -92,38 +92,11 @@ class UBotSwim(gym.Env):
         robot = self.robot
         return np.array([*robot.head_position(), robot.heading(), *robot.joint_angles()], dtype=np.float32)
 
-    def evaluate_open_loop_batch(
-        self, normalized_voltages: np.ndarray
-    ) -> tuple[list[dict[str, Any]], list[dict[str, np.ndarray]]]:
-        """Swim B times under voltage sequences (B, control steps, actuators) in [−1, 1]: metrics and series.
-
-        The batch goes through the robot's `mujoco.rollout` path on several threads; the voltages of a control
-        step are held for its physics steps.
-        """
-        voltages = np.clip(np.asarray(normalized_voltages, dtype=float), -1.0, 1.0) * self.robot.voltage_limit_v
-        held = np.repeat(voltages, self.nstep, axis=1)
-        out = self.robot.rollout(held)
-        end_of_step = slice(self.nstep - 1, None, self.nstep)
-        metrics, series = [], []
-        for b in range(voltages.shape[0]):
-            states = {
-                "head_position": out["head_position"][b, end_of_step],
-                "heading": out["heading"][b, end_of_step],
-                "joint_angles": out["joint_angles"][b, end_of_step],
-            }
-            self._check_bounds(states["head_position"][:, 0], b)
-            metrics.append(self.episode_metrics(voltages[b], states))
-            series.append(self.episode_series(voltages[b], states))
-        return metrics, series
-
-    def episode_record(self) -> UBotRecord:
+    def episode_record(self):
         """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""
-        return UBotRecord(self)
+        from bioswim.tasks.episode_records import UBotRecord
 
-    def _check_bounds(self, head_x: np.ndarray, episode: int) -> None:
-        speeds = np.diff(head_x) / self.control_dt_s
-        if not np.all(np.abs(speeds) <= self.speed_bound_m_s):
-            raise Diverged(f"swim {episode} of the batch: the head's speed left ±{self.speed_bound_m_s} m/s")
+        return UBotRecord(self)
 
     def episode_metrics(self, voltages: np.ndarray, states: dict[str, np.ndarray]) -> dict[str, Any]:
         """Speed over the measurement window (the reward), drift, the gait's frequency, joint amplitudes and phases.
@@ -163,27 +136,3 @@ class UBotSwim(gym.Env):
         for k in range(states["joint_angles"].shape[1]):
             columns[f"joint_angle_deg_{k + 1}"] = np.degrees(states["joint_angles"][:, k])
         return columns
-
-
-class UBotRecord:
-    """One swim of the µBot: each step's voltages, head position, heading and joint angles, then its gait."""
-
-    def __init__(self, task: UBotSwim) -> None:
-        self.task = task
-        self.voltages: list[np.ndarray] = []
-        self.states: dict[str, list] = {"head_position": [], "heading": [], "joint_angles": []}
-
-    def add(self, action, reward: float, info: dict) -> None:
-        """Record one control step: the voltages the action held, and the body after it."""
-        del reward, info
-        robot = self.task.robot
-        self.voltages.append(np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0) * robot.voltage_limit_v)
-        self.states["head_position"].append(np.array(robot.head_position(), dtype=float))  # copies, not views
-        self.states["heading"].append(float(robot.heading()))
-        self.states["joint_angles"].append(np.array(robot.joint_angles(), dtype=float))
-
-    def result(self) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-        """The swim's metrics (speed, frequency, the travelling wave) and its series."""
-        voltages = np.array(self.voltages, dtype=float)
-        states = {name: np.array(values, dtype=float) for name, values in self.states.items()}
-        return self.task.episode_metrics(voltages, states), self.task.episode_series(voltages, states)

@@ -61,3 +61,17 @@ def test_combine_fails_on_any_failure_and_holds_only_when_all_hold():
     assert combine([HOLDS, INCONCLUSIVE]) == INCONCLUSIVE
     assert combine([HOLDS, HOLDS]) == HOLDS
     assert combine([]) == INCONCLUSIVE
+
+
+def test_report_tables_give_the_claims_interval():
+    import pandas as pd
+
+    from bioswim.analysis.tables import group_means
+
+    values = [1.0, 2.0, 4.0]
+    summary = pd.DataFrame({"status": ["ok"] * 3, "gait": ["a"] * 3, "speed": values})
+    expected = mean_interval(np.array(values))  # a t-interval over 3 runs, as a claim on them has
+    cell = group_means(summary, ["speed"], ["gait"]).loc[0, "speed"]
+    assert cell == f"{expected.estimate:.4g} [{expected.low:.4g}, {expected.high:.4g}]"
+    one = group_means(summary.iloc[:1], ["speed"], ["gait"]).loc[0, "speed"]
+    assert one == "1"  # one run: no interval

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from bioswim.analysis.figure_files import save
-from bioswim.analysis.statistics import bootstrap_ci
+from bioswim.analysis.statistics import mean_interval
 from bioswim.analysis.tables import cross_table, group_label, ok_runs, optimum_table, seed_mean
 
 
@@ -89,7 +89,7 @@ def groups_of(summary: pd.DataFrame, by: list[str]):
 
 
 def learning_curve(records, path: Path, x: str = "env_steps", y: str = "eval_return", by: list[str] = ()) -> None:
-    """Evaluation return against env steps: the mean over seeds and its 95% bootstrap band (n seeds in the legend)."""
+    """Evaluation return against env steps: the mean over seeds, the claims' 95% interval as a band, n in the legend."""
     fig, ax = plt.subplots(figsize=(6, 3.8))
     for label, rows in groups_of(records.summary, list(by)):
         curves = [records.table(run) for run in rows["run"]]
@@ -97,8 +97,10 @@ def learning_curve(records, path: Path, x: str = "env_steps", y: str = "eval_ret
             continue
         steps = np.asarray(curves[0][x], dtype=float)
         values = np.array([np.interp(steps, c[x], c[y]) for c in curves])
-        (line,) = ax.plot(steps, values.mean(axis=0), label=f"{label} (n = {len(curves)} seeds, 95% CI)".strip())
-        low, high = bootstrap_ci(values.T)
+        bands = [mean_interval(column) for column in values.T]
+        mean = [band.estimate for band in bands]
+        (line,) = ax.plot(steps, mean, label=f"{label} (n = {len(curves)} seeds, 95% CI)".strip())
+        low, high = [band.low for band in bands], [band.high for band in bands]
         ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.25)
     ax.set_xlabel(x.replace("_", " "))
     ax.set_ylabel(y.replace("_", " "))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from bioswim.analysis.statistics import bootstrap_ci
+from bioswim.analysis.statistics import mean_interval
 
 
 def ok_runs(summary: pd.DataFrame) -> pd.DataFrame:
@@ -58,7 +58,10 @@ def parameter_table(summary: pd.DataFrame, names: list[str], title: str = "") ->
 
 
 def group_means(summary: pd.DataFrame, metrics: list[str], by: list[str], title: str = "") -> pd.DataFrame:
-    """Mean and 95% bootstrap interval over the finished runs of each group ('mean [low, high]'), with their count."""
+    """Each group's mean over its finished runs with the 95% interval the claims use ('mean [low, high]'), and n.
+
+    The estimate and interval are `mean_interval`'s: a t-interval from 2 runs, a bootstrap from 5, the IQM from 10.
+    """
     runs = ok_runs(summary)
     present = [m for m in metrics if m in runs]
     rows = []
@@ -67,10 +70,13 @@ def group_means(summary: pd.DataFrame, metrics: list[str], by: list[str], title:
         row = dict(zip(by, values, strict=True))
         row["runs"] = len(group)
         for metric in present:
-            column = pd.to_numeric(group[metric], errors="coerce").dropna()
-            low, high = bootstrap_ci(column.to_numpy())
-            interval = f" [{float(low):.4g}, {float(high):.4g}]" if len(column) > 1 else ""
-            row[metric] = f"{column.mean():.4g}{interval}"
+            column = pd.to_numeric(group[metric], errors="coerce").dropna().to_numpy()
+            if not len(column):
+                row[metric] = "—"
+                continue
+            estimate = mean_interval(column)
+            interval = f" [{estimate.low:.4g}, {estimate.high:.4g}]" if estimate.n > 1 else ""
+            row[metric] = f"{estimate.estimate:.4g}{interval}"
         rows.append(row)
     table = pd.DataFrame(rows, columns=[*by, "runs", *present])
     table.attrs["title"] = title or f"Means by {', '.join(by)}"

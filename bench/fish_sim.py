@@ -31,7 +31,8 @@ def main() -> None:
     t = 0.02 * np.arange(horizon)[:, None]
     frequencies = np.linspace(0.1, 5.0, batch)[None, :]
     commands = np.radians(60.0) * np.sign(np.sin(2 * np.pi * frequencies * t))
-    batched = best_rate(lambda: robot.simulate_batch(commands), batch * horizon)
+    controls = np.ascontiguousarray(commands.T[:, :, None])  # (B, T, 1)
+    batched = best_rate(lambda: robot.rollout(controls), batch * horizon)
 
     env = gym.make("bioswim/FishSpeed-v0").unwrapped
     env.reset(seed=0)

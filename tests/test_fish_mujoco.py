@@ -26,8 +26,9 @@ def waves(shape: str, frequencies, amplitude_deg: float, seconds: float = SWIM_S
 
 
 def swim(robot: FishMujoco, commands: np.ndarray) -> dict[str, np.ndarray]:
-    """Readouts (T, B) of a batch held one control step per command."""
-    return robot.simulate_batch(commands, nstep=round(CONTROL_DT / robot.timestep_s))
+    """Readouts (T, B) of a batch of commands (T, B), each held one control step."""
+    out = robot.rollout(commands.T[:, :, None], nstep=round(CONTROL_DT / robot.timestep_s))
+    return {name: values.T for name, values in out.items()}
 
 
 def mean_speed(out: dict[str, np.ndarray]) -> np.ndarray:
@@ -147,7 +148,7 @@ def test_servo_follows_a_slow_command_and_lags_a_fast_one(robot):
     for frequency in (0.2, 5.0):
         t = dt * np.arange(round(6.0 / dt))
         command = math.radians(20.0) * np.sin(2 * np.pi * frequency * t)
-        servo = robot.simulate_batch(command[:, None], nstep=1)["servo_angle"][:, 0]
+        servo = robot.rollout(command[None, :, None], nstep=1)["servo_angle"][0]
         settled = t >= 1.0
         # the servo's response at the command's frequency; the servo is read a step after its command is set
         servo_phasor = np.sum(servo[settled] * np.exp(-2j * np.pi * frequency * (t[settled] + dt)))
@@ -174,12 +175,12 @@ def test_batch_equals_the_same_commands_stepped_one_by_one(nstep):
     commands = np.concatenate([waves("square", [0.7, 2.5], 50.0, seconds=2.0), rng.uniform(-1.2, 1.2, (100, 1))], 1)
     for threads in (1, 2):
         fish = FishMujoco(threads=threads)
-        out = fish.simulate_batch(commands, nstep=nstep)
+        out = fish.rollout(commands.T[:, :, None], nstep=nstep)
         assert set(out) == set(fish.READOUTS)
         for b in range(commands.shape[1]):
             rows = stepped(fish, commands[:, b], nstep)
             for k, name in enumerate(fish.READOUTS):
-                np.testing.assert_allclose(out[name][:, b], rows[:, k], rtol=0, atol=1e-9, err_msg=name)
+                np.testing.assert_allclose(out[name][b], rows[:, k], rtol=0, atol=1e-9, err_msg=name)
 
 
 def test_commands_beyond_the_servos_range_are_clipped():
@@ -212,7 +213,7 @@ def test_non_finite_state_or_a_speed_beyond_the_bound_raises_diverged(tmp_path, 
             bounded.step(0.0, 10)
     batch = FishMujoco()
     batch.model.opt.wind[0] = np.nan
-    out = batch.simulate_batch(np.zeros((5, 2)), nstep=10)
+    out = batch.rollout(np.zeros((2, 5, 1)), nstep=10)
     assert np.all(np.isnan(out["forward_speed"]))  # the batched path leaves it for the caller to judge
 
 

@@ -106,11 +106,11 @@ def test_command_is_clipped_to_the_servo_range():
 def test_batched_path_equals_scalar_path(nstep):
     t = 0.02 * np.arange(1500)[:, None]
     commands = np.radians(50.0) * np.sin(2 * np.pi * np.array([[0.3, 1.4, 2.5, 4.0]]) * t)
-    batched = FishODE().simulate_batch(commands, nstep=nstep)
+    batched = FishODE().rollout(commands.T[:, :, None], nstep=nstep)  # (B, T, 1) in, (B, T) out
     for j in range(commands.shape[1]):
         scalar = simulate(FishODE(), commands[:, j], nstep=nstep)
         for name, values in scalar.items():
-            np.testing.assert_allclose(batched[name][:, j], values, rtol=0, atol=1e-12, err_msg=name)
+            np.testing.assert_allclose(batched[name][j], values, rtol=0, atol=1e-12, err_msg=name)
 
 
 def test_leaving_the_speed_bound_is_divergence():

@@ -30,16 +30,16 @@ def swim_episode(task, normalized_commands: np.ndarray) -> tuple[Metrics, Series
 def swim_batch(task, normalized_commands: np.ndarray) -> tuple[list[Metrics], list[Series]]:
     """The fish swims B episodes at once under command sequences (T, B) in [−1, 1]: metrics and series of each."""
     commands = np.clip(np.asarray(normalized_commands, dtype=float), -1.0, 1.0)
-    out = task.robot.simulate_batch(commands * task.amplitude_rad, task.nstep)
+    out = task.robot.rollout((commands * task.amplitude_rad).T[:, :, None], task.nstep)
     names = task.robot.READOUTS
-    states = np.stack([out[name] for name in names], axis=-1)  # (T, B, readouts)
+    states = np.stack([out[name] for name in names], axis=-1)  # (B, T, readouts)
     bound = task.robot.speed_bound_m_s
     metrics, series = [], []
     for b in range(commands.shape[1]):
-        if not np.all(np.abs(out["forward_speed"][:, b]) <= bound):
+        if not np.all(np.abs(out["forward_speed"][b]) <= bound):
             raise Diverged(f"episode {b} of the batch: a forward speed left the bound ±{bound} m/s")
-        metrics.append(task.episode_metrics(commands[:, b], states[:, b]))
-        series.append(task.episode_series(commands[:, b], states[:, b]))
+        metrics.append(task.episode_metrics(commands[:, b], states[b]))
+        series.append(task.episode_series(commands[:, b], states[b]))
     return metrics, series
 
 
@@ -49,16 +49,10 @@ def ubot_batch(task, normalized_voltages: np.ndarray) -> tuple[list[Metrics], li
     The voltages of a control step are held for its physics steps.
     """
     voltages = np.clip(np.asarray(normalized_voltages, dtype=float), -1.0, 1.0) * task.robot.voltage_limit_v
-    held = np.repeat(voltages, task.nstep, axis=1)
-    out = task.robot.rollout(held)
-    end_of_step = slice(task.nstep - 1, None, task.nstep)
+    out = task.robot.rollout(voltages, task.nstep)
     metrics, series = [], []
     for b in range(voltages.shape[0]):
-        states = {
-            "head_position": out["head_position"][b, end_of_step],
-            "heading": out["heading"][b, end_of_step],
-            "joint_angles": out["joint_angles"][b, end_of_step],
-        }
+        states = {name: out[name][b] for name in ("head_position", "heading", "joint_angles")}
         speeds = np.diff(states["head_position"][:, 0]) / task.control_dt_s
         if not np.all(np.abs(speeds) <= task.speed_bound_m_s):
             raise Diverged(f"swim {b} of the batch: the head's speed left ±{task.speed_bound_m_s} m/s")

@@ -73,7 +73,7 @@ def simulate_traces(traces: list[FinTrace], values: dict[str, float], substeps: 
         for column, i in enumerate(indices):
             command = traces[i].command[:-1]
             commands[:, column] = np.pad(command, (0, length - 1 - len(command)), mode="edge")
-        fins = robot.simulate_batch(commands, nstep=substeps)["fin_angle"]
+        fins = robot.rollout(commands.T[:, :, None], nstep=substeps)["fin_angle"].T
         for column, i in enumerate(indices):
             simulated[i] = np.concatenate([[0.0], fins[: len(traces[i].t) - 1, column]])
     return simulated

@@ -156,16 +156,17 @@ class FishMujoco(BindsViews):
         """The water's net force on the fish along the body axis over the last physics step, upstream positive (N)."""
         return float(self._qfrc_fluid[ROOT])
 
-    def simulate_batch(self, commands_rad: np.ndarray, nstep: int = 1) -> dict[str, np.ndarray]:
-        """Simulate B fish from rest under commands of shape (T, B), each held nstep physics steps.
+    def rollout(self, controls_rad: np.ndarray, nstep: int = 1) -> dict[str, np.ndarray]:
+        """Simulate B fish from rest under servo commands (B, T, 1), each held nstep physics steps.
 
-        Runs `mujoco.rollout` on `threads` threads. Returns arrays of shape (T, B) sampled at the end of each
+        Runs `mujoco.rollout` on `threads` threads. Returns arrays of shape (B, T) sampled at the end of each
         command, one per name in READOUTS. Non-finite states are left in place for the caller to judge (see
         `bioswim.robots.divergence`).
         """
-        commands = np.asarray(commands_rad, dtype=float)
-        if commands.ndim != 2:
-            raise ValueError(f"commands must have shape (T, B), got {commands.shape}")
+        controls = np.asarray(controls_rad, dtype=float)
+        if controls.ndim != 3 or controls.shape[2] != 1:
+            raise ValueError(f"controls must have shape (B, T, 1), got {controls.shape}")
+        commands = controls[:, :, 0].T  # (T, B)
         if nstep < 1:
             raise ValueError(f"nstep must be at least 1, got {nstep}")
         steps, batch = commands.shape
@@ -174,7 +175,7 @@ class FishMujoco(BindsViews):
         for start in range(0, batch, chunk):
             columns = slice(start, min(start + chunk, batch))
             self._rollout_chunk(commands[:, columns], nstep, {name: array[:, columns] for name, array in out.items()})
-        return out
+        return {name: values.T for name, values in out.items()}
 
     def _rollout_chunk(self, commands: np.ndarray, nstep: int, out: dict[str, np.ndarray]) -> None:
         """Roll out the columns of commands (T, b) and write the readouts into out's (T, b) views."""

@@ -179,17 +179,19 @@ class FishODE:
         """Instantaneous thrust −Ct α'' α divided by the mass (m/s²)."""
         return self._thrust
 
-    def simulate_batch(self, commands_rad: np.ndarray, nstep: int = 1) -> dict[str, np.ndarray]:
-        """Simulate B fish from rest under commands of shape (T, B), each held nstep steps.
+    def rollout(self, controls_rad: np.ndarray, nstep: int = 1) -> dict[str, np.ndarray]:
+        """Simulate B fish from rest under servo commands (B, T, 1), each held nstep steps.
 
-        Returns arrays of shape (T, B) sampled at the end of each command: position, forward_speed,
+        Returns arrays of shape (B, T) sampled at the end of each command: position, forward_speed,
         fin_angle, fin_rate, servo_angle and thrust_per_mass. Non-finite states are left in place for
         the caller to judge (see `bioswim.robots.divergence`).
         """
-        commands = np.clip(np.asarray(commands_rad, dtype=float), -self.command_limit_rad, self.command_limit_rad)
-        if commands.ndim != 2:
-            raise ValueError(f"commands must have shape (T, B), got {commands.shape}")
-        return BatchIntegrator(self.coefficients, commands.shape[1]).run(commands, nstep)
+        controls = np.asarray(controls_rad, dtype=float)
+        if controls.ndim != 3 or controls.shape[2] != 1:
+            raise ValueError(f"controls must have shape (B, T, 1), got {controls.shape}")
+        commands = np.clip(controls[:, :, 0].T, -self.command_limit_rad, self.command_limit_rad)  # (T, B)
+        out = BatchIntegrator(self.coefficients, commands.shape[1]).run(commands, nstep)
+        return {name: values.T for name, values in out.items()}
 
 
 class BatchIntegrator:

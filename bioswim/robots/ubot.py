@@ -192,12 +192,12 @@ class UBot(BindsViews):
 
     # --- batched open-loop path -------------------------------------------------------------------------------
 
-    def rollout(self, voltages_v: np.ndarray, threads: int | None = None) -> dict[str, np.ndarray]:
-        """Swim B robots from the reset state under voltages (B, T, actuators), one row per physics step.
+    def rollout(self, voltages_v: np.ndarray, nstep: int = 1, threads: int | None = None) -> dict[str, np.ndarray]:
+        """Swim B robots from the reset state under voltages (B, T, actuators), each row held nstep physics steps.
 
         Runs `mujoco.rollout` on `threads` threads (default: the usable CPUs, at most B), each with its own
-        persistent MjData; the results do not depend on the thread count. Returns arrays sampled after
-        each step: head_position (B, T, 2), forward_speed (B, T), heading (B, T), joint_angles (B, T, actuators)
+        persistent MjData; the results do not depend on the thread count. Returns arrays sampled at the end of
+        each row: head_position (B, T, 2), forward_speed (B, T), heading (B, T), joint_angles (B, T, actuators)
         and flap_angle (B, T). Non-finite states are left in place for the caller to judge.
         """
         voltages = np.asarray(voltages_v, dtype=float)
@@ -208,7 +208,9 @@ class UBot(BindsViews):
             threads = max(1, min(len(os.sched_getaffinity(0)), batch))
         if threads < 1:
             raise ValueError(f"threads must be at least 1, got {threads}")
-        control = np.clip(voltages, -self.voltage_limit_v, self.voltage_limit_v)
+        if nstep < 1:
+            raise ValueError(f"nstep must be at least 1, got {nstep}")
+        control = np.repeat(np.clip(voltages, -self.voltage_limit_v, self.voltage_limit_v), nstep, axis=1)
         while len(self._rollout_data) < threads:
             self._rollout_data.append(mujoco.MjData(self.model))
         pool_size = threads if threads > 1 else 0
@@ -221,8 +223,9 @@ class UBot(BindsViews):
             control,
             initial_warmstart=np.zeros((batch, self.model.nv)),
         )
-        qpos = state[..., self._qpos]
-        qvel = state[..., self._qvel]
+        end = state[:, nstep - 1 :: nstep]  # at the end of each row
+        qpos = end[..., self._qpos]
+        qvel = end[..., self._qvel]
         n = self.actuator_count
         return {
             "head_position": qpos[..., 0:2],

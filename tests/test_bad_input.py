@@ -101,6 +101,11 @@ OVERRIDE_CASES = {
     ),
     "pgpe_without_coils": (["study=ubot_pgpe", "robot=fish_ode", "task.control_dt_s=0.04"], ["algo=pgpe", "ubot_rect"]),
     "gait_of_another_robot": (["study=beaver_pitch", "robot=ubot_rect"], ["task.gait.thigh_length_m"]),
+    "reference_of_another_robot": (
+        ["study=fish_speed", "evaluate=terrains"],
+        ["Terrains does not fit robot", "FishODE", "terrain_roughness_h"],
+    ),
+    "unknown_reference": (["study=fish_ppo", "evaluate=nope"], ["unknown evaluate 'nope'", "square_waves"]),
 }
 
 

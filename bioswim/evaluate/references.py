@@ -48,6 +48,13 @@ class SquareWaves:
     def __init__(self, frequencies_hz: Annotated[list[Frequency], Field(min_length=1)]) -> None:
         self.frequencies_hz = list(frequencies_hz)
 
+    @classmethod
+    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
+        """Reject a robot that is not a fish: the square waves drive its servo."""
+        del evaluate
+        if "command_limit_deg" not in robot:
+            raise KeyError("command_limit_deg")  # bioswim.config names the robot and the key it lacks
+
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """Speed and frequency ratios to the best square wave, and the sweep as the `reference` table."""
         del make_policy  # the learned episode's speed and frequency are in its metrics
@@ -69,6 +76,13 @@ def gait_comparison(metrics: Metrics, gait: Metrics) -> dict[str, float]:
 class PlainGait:
     """The beaver's learned pitch against its plain paddling gait on the same task (seed 000, Fig. 11)."""
 
+    @classmethod
+    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
+        """Reject a robot that is not the beaver: the plain gait is its paddling."""
+        del evaluate
+        if "web_fold_deg" not in robot:
+            raise KeyError("web_fold_deg")  # bioswim.config names the robot and the key it lacks
+
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """Pitch range and speed ratios to the plain gait, and the gait's episode as the `reference` table."""
         del make_policy  # the learned episode's metrics are given
@@ -81,6 +95,13 @@ class GaitAndTrim:
 
     With `summary_rows: controllers` a study gets one summary row per controller (gait only, best constant, learned).
     """
+
+    @classmethod
+    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
+        """Reject a robot that is not the beaver: the plain gait and the loops are its paddling."""
+        del evaluate
+        if "web_fold_deg" not in robot:
+            raise KeyError("web_fold_deg")  # bioswim.config names the robot and the key it lacks
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """The plain gait's comparison, the best constant loop, and the three controllers side by side."""
@@ -109,6 +130,13 @@ class Terrains:
         self.roughness_h = list(roughness_h)
         self.episodes = episodes
         self.first_seed = first_seed
+
+    @classmethod
+    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
+        """Reject a robot that is not the hexapod on land: only it walks on terrains."""
+        del evaluate
+        if "terrain_roughness_h" not in robot:
+            raise KeyError("terrain_roughness_h")  # bioswim.config names the robot and the key it lacks
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """The mean distance on each terrain, and the `cross_eval` table (a study with `summary_rows: cross_eval`).

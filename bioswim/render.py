@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 from omegaconf import OmegaConf
 
+from bioswim.algos.base import PolicyAlgo
 from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import run_episode
 from bioswim.records import CONFIG
@@ -69,7 +70,7 @@ def render_run(run_dir: Path, out: Path, height: int = 160, width: int = 480, fp
         raise ConfigError(f"{run_dir}: not a run folder (no {CONFIG}); give a folder under <study>/runs/")
     cfg = OmegaConf.load(run_dir / CONFIG)
     _, task, algo, _ = build_components(cfg)
-    if not hasattr(algo, "load_policy"):
+    if not isinstance(algo, PolicyAlgo):
         raise ConfigError(f"{run_dir}: algo {cfg.algo._target_} has no policy to replay")
     every = max(1, round(1.0 / (fps * task.control_dt_s)))
     grabber = FrameGrabber(task.robot, every, height, width)

@@ -23,7 +23,9 @@ import numpy as np
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
+from bioswim.algos.base import Algo, PolicyAlgo
 from bioswim.config import build_component, import_target, validate_run_config
+from bioswim.errors import ConfigError
 from bioswim.provenance import code_version
 from bioswim.records import (
     COMMAND,
@@ -38,6 +40,7 @@ from bioswim.records import (
 )
 from bioswim.robots.divergence import Diverged
 from bioswim.sweep.study_spec import hydra_value
+from bioswim.tasks.base import Task
 
 
 def seed_everything(seed: int) -> None:
@@ -120,12 +123,16 @@ def execute_run(cfg: DictConfig) -> str:
     return record["status"]
 
 
-def build_components(cfg: DictConfig) -> tuple[Any, Any, Any, Any]:
+def build_components(cfg: DictConfig) -> tuple[Any, Task, Algo, Any]:
     """Validate the config and build robot, task, algo and evaluation (None without one) from their `_target_`."""
     params = validate_run_config(cfg)  # so that types are the schema's (and containers plain lists and dicts)
     robot = build_component(cfg.robot._target_, params["robot"])
     task = build_component(cfg.task._target_, params["task"], robot=robot)
     algo = build_component(cfg.algo._target_, params["algo"])
+    if not isinstance(algo, Algo):
+        raise ConfigError(
+            f"algo._target_={cfg.algo._target_}: not an algorithm (it has no execute(task, seed, run_dir))"
+        )
     evaluation = None if params["evaluate"] is None else build_component(cfg.evaluate._target_, params["evaluate"])
     return robot, task, algo, evaluation
 
@@ -143,6 +150,15 @@ def build_and_execute(cfg: DictConfig, run_dir: Path) -> tuple[dict[str, Any], d
     reference_task = copy.deepcopy(task) if evaluation is not None else None
     metrics, tables = algo.execute(task, seed=int(cfg.seed), run_dir=run_dir)
     if evaluation is not None:
-        comparison, references = evaluation(reference_task, metrics, lambda: algo.load_policy(reference_task, run_dir))
+        comparison, references = evaluation(
+            reference_task, metrics, lambda: policy_of_run(algo, reference_task, run_dir)
+        )
         metrics, tables = {**metrics, **comparison}, {**tables, **references}
     return metrics, tables
+
+
+def policy_of_run(algo: Algo, task: Task, run_dir: Path):
+    """The policy the run left, for a reference that replays it; an algorithm that leaves none says so."""
+    if not isinstance(algo, PolicyAlgo):
+        raise ConfigError(f"algo {type(algo).__name__} leaves no policy to replay; choose an evaluate that needs none")
+    return algo.load_policy(task, run_dir)

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, Protocol, runtime_checkable
 
 from bioswim.tasks.base import Metrics, Policy, Tables
 
 
+@runtime_checkable
 class Algo(Protocol):
     """What `bioswim.run` calls: execute on a task into a run folder."""
 
@@ -16,6 +17,7 @@ class Algo(Protocol):
         ...
 
 
+@runtime_checkable
 class PolicyAlgo(Algo, Protocol):
     """An algorithm whose run leaves a policy: what an evaluation (`conf/evaluate/`) and `bioswim render` replay."""
 

@@ -118,11 +118,10 @@ def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
     seed = container.get("seed")
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise ConfigError(f"seed={seed!r}: expected a non-negative integer")
-    params = {
-        section: None if section in OPTIONAL and not container.get(section) else validate_component(section, node)
-        for section in COMPONENTS
-        for node in [container.get(section)]
-    }
+    params = {}
+    for section in COMPONENTS:
+        node = container.get(section)
+        params[section] = None if section in OPTIONAL and not node else validate_component(section, node)
     for section in (s for s in COMPONENTS if params[s] is not None):
         check = getattr(import_target(container[section]["_target_"]), "check_config", None)
         if check is not None:

@@ -32,9 +32,13 @@ class StudyRunner:
         self.config_dirs = list(config_dirs)
         self.rerun_stale = rerun_stale  # run again the finished runs of another commit (else: keep, and say so)
 
+    def config_dirs_of(self, overrides: list[str]) -> list[Path]:
+        """The runner's config folders, then those a `hydra.searchpath` override names."""
+        return self.config_dirs + searchpath_dirs(overrides)
+
     def plan(self, overrides: list[str]) -> SweepPlan:
         """The study's sweep with every job validated; the chosen launcher warms up meanwhile."""
-        config_dirs = self.config_dirs + searchpath_dirs(overrides)
+        config_dirs = self.config_dirs_of(overrides)
         plan = plan_sweep(overrides, config_dirs, validate=False)
         with launcher_warm_up(plan.hydra_overrides):
             plan.validate(config_dirs)
@@ -42,7 +46,6 @@ class StudyRunner:
 
     def run(self, overrides: list[str], command: list[str]) -> tuple[StudyOutcome, Path]:
         """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""
-        config_dirs = self.config_dirs + searchpath_dirs(overrides)
         plan = self.plan(overrides)
         with study_lock(plan.sweep_dir):
             settle_stale_runs(plan.sweep_dir, plan.run_names, self.rerun_stale)
@@ -50,7 +53,7 @@ class StudyRunner:
             started = now()
             record = plan.sweep_dir / PROVENANCE
             write_atomic(record, json.dumps(provenance(command, started), indent=1) + "\n")
-            launch_hydra(plan.hydra_argv(), config_dirs[:1])
+            launch_hydra(plan.hydra_argv(), self.config_dirs_of(overrides)[:1])
             write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
             return aggregate(plan.sweep_dir), plan.sweep_dir
 

@@ -16,7 +16,7 @@ from pydantic import Field
 from bioswim.control.waveform import unit_wave
 from bioswim.evaluate.episodes import best_loop, run_episode, try_loops
 from bioswim.evaluate.open_loop import swim_episode
-from bioswim.tasks.base import Metrics, Policy, Tables
+from bioswim.tasks.base import Metrics, Policy, Series, Tables
 
 Frequency = Annotated[float, Field(gt=0, le=100)]
 PolicyFactory = Callable[[], Policy]
@@ -42,18 +42,26 @@ def compare_to_square_sweep(mean_speed_m_s: float, frequency_hz: float, sweep: d
     }
 
 
-class SquareWaves:
-    """The fish's learned gait against the best square wave of the very same task (episode, window, Φ)."""
+class Reference:
+    """A reference fits the robots whose config has `ROBOT_KEY`: `bioswim.config` refuses the others (exit 2)."""
 
-    def __init__(self, frequencies_hz: Annotated[list[Frequency], Field(min_length=1)]) -> None:
-        self.frequencies_hz = list(frequencies_hz)
+    ROBOT_KEY = ""  # a robot parameter only the robots this reference is for have
 
     @classmethod
     def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
-        """Reject a robot that is not a fish: the square waves drive its servo."""
+        """Reject a robot without ROBOT_KEY: the KeyError becomes a one-line error naming the robot and the key."""
         del evaluate
-        if "command_limit_deg" not in robot:
-            raise KeyError("command_limit_deg")  # bioswim.config names the robot and the key it lacks
+        if cls.ROBOT_KEY not in robot:
+            raise KeyError(cls.ROBOT_KEY)
+
+
+class SquareWaves(Reference):
+    """The fish's learned gait against the best square wave of the very same task (episode, window, Φ)."""
+
+    ROBOT_KEY = "command_limit_deg"  # a fish: the square waves drive its servo
+
+    def __init__(self, frequencies_hz: Annotated[list[Frequency], Field(min_length=1)]) -> None:
+        self.frequencies_hz = list(frequencies_hz)
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """Speed and frequency ratios to the best square wave, and the sweep as the `reference` table."""
@@ -73,40 +81,33 @@ def gait_comparison(metrics: Metrics, gait: Metrics) -> dict[str, float]:
     }
 
 
-class PlainGait:
+class PlainGait(Reference):
     """The beaver's learned pitch against its plain paddling gait on the same task (seed 000, Fig. 11)."""
 
-    @classmethod
-    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
-        """Reject a robot that is not the beaver: the plain gait is its paddling."""
-        del evaluate
-        if "web_fold_deg" not in robot:
-            raise KeyError("web_fold_deg")  # bioswim.config names the robot and the key it lacks
+    ROBOT_KEY = "web_fold_deg"  # the beaver: the plain gait is its paddling
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """Pitch range and speed ratios to the plain gait, and the gait's episode as the `reference` table."""
         del make_policy  # the learned episode's metrics are given
-        gait, series = run_episode(task, lambda observation: None)
+        gait, series = self.gait_episode(task)
         return gait_comparison(metrics, gait), {"reference": series}
 
+    @staticmethod
+    def gait_episode(task) -> tuple[Metrics, Series]:
+        """One test episode of the plain gait (no action loop): its metrics and series."""
+        return run_episode(task, lambda observation: None)
 
-class GaitAndTrim:
+
+class GaitAndTrim(PlainGait):
     """The learned pitch against the plain gait and the best constant loop: the `controllers` table, one row each.
 
     With `summary_rows: controllers` a study gets one summary row per controller (gait only, best constant, learned).
     """
 
-    @classmethod
-    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
-        """Reject a robot that is not the beaver: the plain gait and the loops are its paddling."""
-        del evaluate
-        if "web_fold_deg" not in robot:
-            raise KeyError("web_fold_deg")  # bioswim.config names the robot and the key it lacks
-
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """The plain gait's comparison, the best constant loop, and the three controllers side by side."""
         del make_policy  # the learned episode's metrics are given
-        gait, series = run_episode(task, lambda observation: None)
+        gait, series = self.gait_episode(task)
         best_action, best, _ = best_loop(try_loops(task, range(task.action_space.n)))
         rows = {"gait_only": gait, "best_constant": best, "learned": metrics}
         names = ("pitch_min_deg", "pitch_max_deg", "pitch_range_deg", "in_band_fraction", "steps_to_stable", "stable",
@@ -118,8 +119,10 @@ class GaitAndTrim:
         return comparison, {"reference": series, "controllers": table}
 
 
-class Terrains:
+class Terrains(Reference):
     """The hexapod's policy walked on every terrain, `episodes` terrains (seeds) each (seed 002, Table 1)."""
+
+    ROBOT_KEY = "terrain_roughness_h"  # the hexapod on land: only it walks on terrains
 
     def __init__(
         self,
@@ -130,13 +133,6 @@ class Terrains:
         self.roughness_h = list(roughness_h)
         self.episodes = episodes
         self.first_seed = first_seed
-
-    @classmethod
-    def check_config(cls, evaluate: dict[str, Any], robot: dict[str, Any]) -> None:
-        """Reject a robot that is not the hexapod on land: only it walks on terrains."""
-        del evaluate
-        if "terrain_roughness_h" not in robot:
-            raise KeyError("terrain_roughness_h")  # bioswim.config names the robot and the key it lacks
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """The mean distance on each terrain, and the `cross_eval` table (a study with `summary_rows: cross_eval`).

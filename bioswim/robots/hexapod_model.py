@@ -37,8 +37,8 @@ def joint_ranges_deg(dims: dict) -> dict[str, tuple[float, float]]:
 
 def standing_angles(dims: dict, limits_deg: dict[str, tuple[float, float]]) -> tuple[float, float]:
     """Femur and tibia angles of the standing pose: the body's centre H above flat ground, the tibia vertical."""
-    tibia, foot, femur, height = (dims[k] for k in ("tibia_length_m", "foot_radius_m", "femur_length_m",
-                                                      "standing_height_m"))  # fmt: skip
+    tibia, foot, femur = dims["tibia_length_m"], dims["foot_radius_m"], dims["femur_length_m"]
+    height = dims["standing_height_m"]
     sin_phi = (tibia + foot - height) / femur
     if not -1 < sin_phi < 1:
         raise ValueError(

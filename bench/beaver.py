@@ -1,7 +1,9 @@
 """The beaver's pitch-hold task (issue 6): env steps/s at a 0.25 s control step, and physics' share of training.
 
-Targets: `pitch_hold` ≥ 150 env steps/s (a prototype with Python-side web forces managed 73); the share of a
-D3QN training's time spent in MuJoCo's physics, from a profile (cProfile, one process).
+Targets: `pitch_hold` ≥ 150 env steps/s with the pool's disturbance and IMU on (issue 19; a prototype with
+Python-side web forces managed 73); the share of a D3QN training's time spent in MuJoCo's physics, from a
+profile (cProfile, one process). The studies' wall times at paper scale are measured by running them
+(`/usr/bin/time bioswim run study=beaver_pitch`), targets ≤ 20 min each.
 """
 
 from __future__ import annotations
@@ -19,7 +21,8 @@ STEPS = 2000  # env steps of the profiled training
 
 def env_rate(gait: str, steps: int = 1000) -> float:
     """Env steps per second of pitch_hold, cycling through the 10 action loops."""
-    task = make_task(f"pitch_hold_{gait}", "beaver", episode_steps=steps, settle_s=0.0)
+    task = make_task(f"pitch_hold_{gait}", "beaver", episode_steps=steps)
+    assert task.disturbance.std_nm > 0 and task.imu.noise_rad > 0, "the bench measures the disturbed task"
     task.reset(seed=0)
     start = time.perf_counter()
     for k in range(steps):
@@ -29,7 +32,7 @@ def env_rate(gait: str, steps: int = 1000) -> float:
 
 def physics_share() -> tuple[float, float]:
     """Wall time of a short D3QN training on pitch_hold, and the fraction of it inside mujoco.mj_step."""
-    task = make_task("pitch_hold_alternate", "beaver", settle_s=0.0)
+    task = make_task("pitch_hold_alternate", "beaver")
     learner = make_algo(
         "d3qn",
         total_steps=STEPS,
@@ -51,7 +54,8 @@ def physics_share() -> tuple[float, float]:
 def main() -> None:
     """Print the rates and the share."""
     for gait in ("sync", "alternate"):
-        print(f"pitch_hold ({gait}), 0.25 s control step: {env_rate(gait):.0f} env steps/s  (target ≥ 150)")
+        rate = env_rate(gait)
+        print(f"pitch_hold ({gait}), 0.25 s control step, disturbed: {rate:.0f} env steps/s  (target ≥ 150)")
     wall, share = physics_share()
     print(f"D3QN training, {STEPS} env steps (+ evaluation): {wall:.1f} s; time in mujoco.mj_step: {share:.0%}")
 

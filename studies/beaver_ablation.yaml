@@ -1,5 +1,5 @@
 # Seed 000's algorithm taken apart on the alternate gait: plain DQN, double only, dueling only and D3QN, each
-# 5 seeds. Which of the two ideas matters for holding the beaver's pitch within ±1°?
+# 5 seeds, each run tested on the same 5 held-out episodes. Which idea matters for holding the pitch within ±1°?
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 9-11
 description: DQN, double DQN, dueling DQN and D3QN holding the alternate gait's pitch
@@ -24,7 +24,7 @@ profiles:
 claims:
   - id: d3qn_at_least_dqn
     kind: bioswim
-    text: D3QN (double + dueling) holds the pitch in the band at least as well as plain DQN (the paper compares no variants)
+    text: D3QN (double + dueling) holds the pitch in the band on the held-out test episodes at least as well as plain DQN, on the interval of the difference over 5 seeds each (the paper compares no variants)
     figure: Fig. 11
     check:
       _target_: bioswim.analysis.claims.greater_than
@@ -38,7 +38,7 @@ figures:
     plot: {_target_: bioswim.analysis.plots.metric_by_variant, metric: in_band_fraction, variant: [double, dueling]}
   - file: loss.png
     caption: Training loss of each run, smoothed with factor 0.9, per variant
-    plot: {_target_: bioswim.analysis.plots.loss_curves, factor: 0.9, by: [double, dueling]}
+    plot: {_target_: bioswim.analysis.plots_learning.loss_curves, factor: 0.9, by: [double, dueling]}
 tables:
   - _target_: bioswim.analysis.tables.group_means
     title: Per variant, mean [95% bootstrap interval] over seeds

@@ -101,6 +101,9 @@ OVERRIDE_CASES = {
     ),
     "pgpe_without_coils": (["study=ubot_pgpe", "robot=fish_ode", "task.control_dt_s=0.04"], ["algo=pgpe", "ubot_rect"]),
     "gait_of_another_robot": (["study=beaver_pitch", "robot=ubot_rect"], ["task.gait.thigh_length_m"]),
+    "imu_slower_than_the_control": (["study=beaver_pitch", "task.imu_rate_hz=2"], ["task.imu_rate_hz", "at least"]),
+    "start_pitch_too_wide": (["study=beaver_pitch", "task.initial_pitch_deg=60"], ["task.initial_pitch_deg", "30"]),
+    "beaver_test_seed_of_training": (["study=beaver_pitch", "evaluate.test_seeds=[0]"], ["evaluate.test_seeds", "1"]),
     "reference_of_another_robot": (
         ["study=fish_speed", "evaluate=terrains"],
         ["Terrains does not fit robot", "FishODE", "terrain_roughness_h"],

@@ -12,7 +12,7 @@ from bioswim.control.paddling import (
     ankle_trajectory,
     foot_angle,
 )
-from bioswim.entries import make_part, make_robot
+from bioswim.entries import entry, make_part, make_robot
 from bioswim.robots.beaver import JOINTS, Beaver
 from bioswim.robots.divergence import Diverged
 
@@ -66,7 +66,8 @@ def test_the_model_has_seven_servos_two_passive_webs_and_the_papers_mass(robot):
     for side in ("left", "right"):
         web = m.joint(f"web_{side}")
         assert web.id not in m.actuator_trnid[:, 0]
-        np.testing.assert_allclose(m.jnt_range[web.id], [0.0, math.radians(60.0)])  # open stop at 0, folds back
+        fold = math.radians(entry("robot", "beaver").web_fold_deg)
+        np.testing.assert_allclose(m.jnt_range[web.id], [0.0, fold])  # open stop at 0, folds back
     assert robot.joint_limits_rad.shape == (7, 2)
     np.testing.assert_allclose(robot.joint_limits_rad[3:6], -robot.joint_limits_rad[0:3, ::-1])  # mirror-mounted
     # the solid mass is the paper's 3.25 kg; the rest of the bodies' mass is the water they carry along
@@ -76,13 +77,36 @@ def test_the_model_has_seven_servos_two_passive_webs_and_the_papers_mass(robot):
     assert robot.model.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
 
 
-def test_reset_is_level_at_rest_at_the_gaits_start(robot):
+def test_reset_is_at_rest_at_the_gaits_start_at_its_still_water_pitch(robot):
     robot.step(np.zeros(7), nstep=50)
     robot.reset()
-    assert robot.time_s() == 0.0 and robot.pitch() == 0.0 and robot.pitch_rate() == 0.0
+    still = robot.rest_pitch_rad(robot.rest_pose_rad)
+    assert robot.time_s() == 0.0 and robot.pitch() == still and robot.pitch_rate() == 0.0
+    assert math.degrees(still) < -1.0  # the legs forward at the kick's start put the CoM ahead of the CoB
     np.testing.assert_array_equal(robot.position(), [0.0, 0.0])
     np.testing.assert_allclose(robot.joint_angles(), paddling_gait().joint_targets(0.0)[0])
     np.testing.assert_array_equal(robot.web_angles(), [0.0, 0.0])
+
+
+def test_held_at_a_pose_the_robot_stays_at_its_still_water_pitch(robot):
+    """The CoB straight above the CoM is the pose's equilibrium: a robot left there stays (the servos sag a little)."""
+    robot.reset()
+    still = robot.rest_pitch_rad(robot.rest_pose_rad)
+    for _ in range(20):
+        robot.step(robot.rest_pose_rad, nstep=100)
+        assert abs(robot.pitch() - still) < math.radians(0.5)
+    robot.reset(pitch_rad=0.1)
+    assert robot.pitch() == 0.1
+
+
+def test_an_applied_pitch_moment_turns_the_robot_nose_up(robot):
+    robot.reset()
+    start = robot.pitch()
+    robot.apply_pitch_moment(0.05)
+    robot.step(robot.rest_pose_rad, nstep=100)
+    assert robot.pitch() > start + math.radians(1.0)
+    robot.reset()
+    assert robot.data.qfrc_applied[2] == 0.0
 
 
 def test_the_model_puts_the_ankle_and_foot_where_the_gaits_kinematics_says(robot):
@@ -153,12 +177,12 @@ def static_force(robot: Beaver, pitch_rad: float, pose: np.ndarray) -> np.ndarra
     return (d.qfrc_passive - d.qfrc_bias)[:3]
 
 
-def test_neutral_buoyancy_with_the_cob_10_mm_above_the_cycle_averaged_com(robot):
+def test_neutral_buoyancy_with_the_cob_above_the_cycle_averaged_com(robot):
     for pose in (np.zeros(7), mean_pose(), robot.rest_pose_rad):
         assert static_force(robot, 0.0, pose)[1] == pytest.approx(0.0, abs=1e-9)  # buoyancy = weight
     com, cob = np.mean([robot.centres(pose) for pose in paddling_gait().cycle_targets()], axis=0)
     assert cob[0] - com[0] == pytest.approx(0.0, abs=1e-9)
-    assert cob[1] - com[1] == pytest.approx(0.01, abs=1e-9)
+    assert cob[1] - com[1] == pytest.approx(robot.cob_above_com_m, abs=1e-9)
 
 
 def test_trim_places_the_cob_over_the_mean_com_of_other_poses():
@@ -166,7 +190,7 @@ def test_trim_places_the_cob_over_the_mean_com_of_other_poses():
     poses = paddling_gait(stroke_center_x_m=0.02).cycle_targets()
     robot.trim(poses)
     com, cob = np.mean([robot.centres(pose) for pose in poses], axis=0)
-    np.testing.assert_allclose(cob - com, [0.0, 0.01], atol=1e-9)
+    np.testing.assert_allclose(cob - com, [0.0, robot.cob_above_com_m], atol=1e-9)
     assert static_force(robot, 0.0, poses.mean(axis=0))[1] == pytest.approx(0.0, abs=1e-9)
 
 
@@ -174,7 +198,7 @@ def test_tilted_the_body_feels_a_restoring_moment_and_returns(robot):
     pose = mean_pose()
     for tilt in (-10.0, 10.0):
         moment = static_force(robot, math.radians(tilt), pose)[2]
-        assert moment == pytest.approx(-3.25 * G * 0.01 * math.sin(math.radians(tilt)), rel=0.05)
+        assert moment == pytest.approx(-3.25 * G * robot.cob_above_com_m * math.sin(math.radians(tilt)), rel=0.05)
     robot.reset(pose_rad=pose)
     robot.data.qpos[2] = math.radians(10.0)
     pitch = []
@@ -238,9 +262,17 @@ def test_synchronous_paddling_pitches_the_body_and_swims_forward(swims):
     assert sync["speed"] > 0.01
 
 
-def test_alternate_paddling_pitches_less_than_synchronous(swims):
+def cycle_swing(pitch: np.ndarray, robot: Beaver) -> float:
+    """The pitch's mean peak-to-peak swing within one paddling cycle (the gait's own), over whole cycles (rad)."""
+    cycle = round(1.0 / (paddling_gait().frequency_hz * robot.timestep_s))
+    whole = len(pitch) // cycle * cycle
+    return float(np.ptp(pitch[:whole].reshape(-1, cycle), axis=1).mean())
+
+
+def test_alternate_paddling_pitches_less_than_synchronous(swims, robot):
+    """Within a stroke: the legs half a cycle apart cancel much of each other's pitch moment."""
     sync, alternate = swims["synchronous"], swims["alternate"]
-    assert np.ptp(alternate["pitch"]) < 0.5 * np.ptp(sync["pitch"])
+    assert cycle_swing(alternate["pitch"], robot) < 0.5 * cycle_swing(sync["pitch"], robot)
     assert alternate["speed"] > 0.01
 
 

@@ -76,9 +76,12 @@ def test_a_value_the_paper_names_matches_or_says_it_was_changed(paper, quote, co
 
 
 def test_the_deviations_a_report_lists_are_tagged_values_of_the_study_configs():
-    deviations = study_deviations(load_study(list_studies()["beaver_pitch"]))
+    deviations = study_deviations(load_study(list_studies()["fish_speed"]))
     changed = {d.key for d in deviations if d.tag == "changed from the paper"}
-    assert {"action_authority", "action_center"} <= changed
+    assert {"flow_speed_m_s", "timestep_s"} <= changed
+    beaver = {d.key: d.tag for d in study_deviations(load_study(list_studies()["beaver_pitch"]))}
+    assert "changed from the paper" not in beaver.values()  # the paper's slopes and loops (eq. 17-19)
+    assert beaver["cob_above_com_m"] == "fitted" and beaver["disturbance_ratio"] == "chosen"
     assert all(d.config.split("/")[0] in ("robot", "task", "algo") for d in deviations)
     assert deviations[0].tag == "changed from the paper"  # the register lists the changes first
 

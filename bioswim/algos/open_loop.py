@@ -116,7 +116,7 @@ class ConstantAction:
 
     def execute(self, task, seed: int, run_dir: Path) -> tuple[Metrics, Tables]:
         """Try the loop (or every loop), keep the best: its metrics, its episode and the table of all tried."""
-        tried = try_loops(task, range(task.action_space.n) if self.action is None else [self.action], seed)
+        tried = try_loops(task, range(task.action_space.n) if self.action is None else [self.action], [seed])
         best_action, best, episode = best_loop(tried)
         table = {"action": np.array([a for a, _, _ in tried])}
         for name in ("pitch_min_deg", "pitch_max_deg", "in_band_fraction", "mean_forward_speed"):

@@ -17,7 +17,8 @@ bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides,
 bioswim reproduce [STUDY ...] [profile=P]  run every study (or those named), write outputs/REPRODUCTION.md
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
 bioswim render RUN [--out FILE.gif|.mp4]   animate an evaluation episode of a run (runs/<...> folder)
-bioswim fit fin|thrust|drag TABLE --out DIR  fit the fish model to recorded tables (fit synthesize: test data)"""
+bioswim fit fin|thrust|drag TABLE --out DIR  fit the fish model to recorded tables (fit synthesize: test data)
+bioswim fit beaver --out DIR               identify the beaver's pitch dynamics from the paper's open-loop ranges"""
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,4 +1,4 @@
-"""`bioswim fit fin|thrust|drag|synthesize`: from recorded tables to fit.json, robot.yaml and a figure.
+"""`bioswim fit fin|thrust|drag|beaver|synthesize`: from recorded tables or the paper to fit.json, robot.yaml, a figure.
 
 Its parser is in bioswim/cli/fit_parser.py, so that the CLI imports this (and lmfit) only for `bioswim fit`.
 """
@@ -13,7 +13,7 @@ import numpy as np
 
 from bioswim.errors import ConfigError
 from bioswim.fit.fin import FitError, fit_fin
-from bioswim.fit.outputs import BASE_ROBOT, draw_fin, draw_line, write_fit
+from bioswim.fit.outputs import BASE_ROBOT, BEAVER_ROBOT, draw_fin, draw_line, draw_pitch_ranges, write_fit
 from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
 from bioswim.fit.tables import DRAG_COLUMNS, THRUST_COLUMNS, read_fin_traces, read_table
 from bioswim.fit.thrust_drag import fit_drag, fit_thrust, thrust_regressor
@@ -24,6 +24,8 @@ def fit_command(args: argparse.Namespace) -> int:
     """Run one `bioswim fit` action; 1 when the fit does not converge (nothing written), else 0."""
     if args.action == "synthesize":
         return synthesize_command(args)
+    if args.action == "beaver":
+        return beaver_command(args)
     args.robot = args.robot or BASE_ROBOT
     if not args.robot.is_file():
         raise ConfigError(f"--robot {args.robot}: no such file")
@@ -70,6 +72,39 @@ def fit_command(args: argparse.Namespace) -> int:
         f"residual rms {result.residual_rms:.4g} over {result.n_samples} samples; wrote {args.out}/fit.json, robot.yaml"
     )
     return 0
+
+
+def beaver_command(args: argparse.Namespace) -> int:
+    """Identify the beaver from the paper's open-loop pitch ranges; fit.json, robot.yaml (conf/robot/beaver.yaml's)."""
+    from bioswim.fit.beaver import FIT_PARAMETERS, fit_beaver
+
+    if args.starts < 1:
+        raise ConfigError(f"--starts {args.starts}: must be at least 1")
+    if args.max_evals is not None and args.max_evals < 1:
+        raise ConfigError(f"--max-evals {args.max_evals}: must be at least 1")
+    try:
+        result = fit_beaver(args.starts, args.max_evals)
+    except FitError as exc:
+        print(f"bioswim: fit failed: {exc}", file=sys.stderr, flush=True)
+        return 1
+    keys = {key: key for key in FIT_PARAMETERS}
+    source = "the paper's open-loop pitch ranges"
+    write_fit(args.out, result, source, lambda path: draw_pitch_ranges(path, result), base=BEAVER_ROBOT, keys=keys)
+    for name, p in result.params.items():
+        spread = f" ± {p['stderr']:.3g}" if p["stderr"] is not None and math.isfinite(p["stderr"]) else ""
+        print(f"{name} = {p['value']:.4g}{spread}{' (at its bound)' if at_a_bound(p) else ''}")
+    for gait, seen in result.observed.items():
+        (low, high), (paper_low, paper_high) = seen["range_deg"], seen["paper_range_deg"]
+        speed = seen["mean_forward_speed_m_s"]
+        print(f"{gait}: pitch [{low:.1f}°, {high:.1f}°] (paper [{paper_low:g}°, {paper_high:g}°]), {speed:.3f} m/s")
+    print(f"residual rms {result.residual_rms:.3g}; wrote {args.out}/fit.json, robot.yaml, figure.png")
+    return 0
+
+
+def at_a_bound(fitted: dict) -> bool:
+    """A fitted value within 0.1% of its bounds' span from one of them: the data pushed it there."""
+    low, high = fitted["min"], fitted["max"]
+    return min(fitted["value"] - low, high - fitted["value"]) < 1e-3 * (high - low)
 
 
 def parse_params(text: str) -> dict[str, float]:

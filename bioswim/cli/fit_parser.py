@@ -6,8 +6,8 @@ from pathlib import Path
 
 
 def add_fit_parser(commands) -> None:
-    """The `fit` subcommand and its four actions."""
-    fit = commands.add_parser("fit", help="fit the fish model to recorded traces (lmfit)")
+    """The `fit` subcommand and its five actions."""
+    fit = commands.add_parser("fit", help="fit the fish model to recorded traces, or the beaver to the paper (lmfit)")
     actions = fit.add_subparsers(dest="action", required=True)
     for name, what in (("fin", "fin-angle traces"), ("thrust", "mean thrust"), ("drag", "drag against speed")):
         action = actions.add_parser(name, help=f"fit to {what}")
@@ -18,6 +18,10 @@ def add_fit_parser(commands) -> None:
         )
         if name == "fin":
             action.add_argument("--substeps", type=int, default=4, help="integration steps per sampling interval")
+    beaver = actions.add_parser("beaver", help="identify the beaver's pitch dynamics from the paper's open-loop ranges")
+    beaver.add_argument("--out", type=Path, required=True, help="folder for fit.json, robot.yaml, figure.png")
+    beaver.add_argument("--starts", type=int, default=4, help="least-squares starts (the configured values first)")
+    beaver.add_argument("--max-evals", type=int, help="model evaluations per start (default: until converged)")
     synth = actions.add_parser("synthesize", help="write traces, thrust and drag tables from known parameters")
     synth.add_argument("--out", type=Path, required=True, help="folder for traces.csv, thrust.csv, drag.csv")
     synth.add_argument("--params", default="", help="NAME=VALUE,... of lambda Omega Delta omega0 xi Ct Cd (SI)")

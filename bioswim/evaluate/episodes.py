@@ -34,9 +34,25 @@ def run_episode(
     return metrics, series
 
 
-def try_loops(task: Task, actions: Iterable[int], seed: int = 0) -> list[tuple[int, Metrics, Series]]:
-    """One test episode with each action loop held throughout: (action, metrics, series) of each."""
-    return [(a, *run_episode(task, lambda observation, a=a: a, seed=seed)) for a in actions]
+def mean_metrics(episodes: list[Metrics]) -> Metrics:
+    """Each metric's mean over episodes (a yes/no one: the fraction of episodes; text: the first episode's)."""
+    mean: Metrics = {}
+    for name, first in episodes[0].items():
+        values = [episode[name] for episode in episodes]
+        mean[name] = first if isinstance(first, str) else float(sum(float(v) for v in values) / len(values))
+    return mean
+
+
+def mean_over_episodes(task: Task, make_act: Callable[[], Policy], seeds: Iterable[int]) -> tuple[Metrics, Series]:
+    """One episode per seed, each with a fresh policy from make_act: the mean metrics, and the first's series."""
+    results = [run_episode(task, make_act(), seed=seed) for seed in seeds]
+    return mean_metrics([metrics for metrics, _ in results]), results[0][1]
+
+
+def try_loops(task: Task, actions: Iterable[int], seeds: Iterable[int] = (0,)) -> list[tuple[int, Metrics, Series]]:
+    """Each action loop held throughout an episode per seed: (action, mean metrics, the first series) of each."""
+    seeds = list(seeds)
+    return [(a, *mean_over_episodes(task, lambda a=a: lambda observation: a, seeds)) for a in actions]
 
 
 def best_loop(tried: list[tuple[int, Metrics, Series]]) -> tuple[int, Metrics, Series]:

@@ -14,9 +14,9 @@ import numpy as np
 from pydantic import Field
 
 from bioswim.control.waveform import unit_wave
-from bioswim.evaluate.episodes import best_loop, run_episode, try_loops
+from bioswim.evaluate.episodes import best_loop, mean_over_episodes, run_episode, try_loops
 from bioswim.evaluate.open_loop import swim_episode
-from bioswim.tasks.base import Metrics, Policy, Series, Tables
+from bioswim.tasks.base import Metrics, Policy, Tables
 
 Frequency = Annotated[float, Field(gt=0, le=100)]
 PolicyFactory = Callable[[], Policy]
@@ -82,41 +82,50 @@ def gait_comparison(metrics: Metrics, gait: Metrics) -> dict[str, float]:
 
 
 class PlainGait(Reference):
-    """The beaver's learned pitch against its plain paddling gait on the same task (seed 000, Fig. 11)."""
+    """The beaver's learned pitch against its plain paddling gait, tested on held-out episodes (seed 000, Fig. 11).
+
+    The learned policy and the plain gait each swim one test episode per `test_seeds` (the task's random start
+    and disturbance drawn from that seed, none of which training saw: its evaluations use seed 0); the run's
+    metrics become the learned policy's means over them, and `reference.csv` the gait's first test episode.
+    """
 
     ROBOT_KEY = "web_fold_deg"  # the beaver: the plain gait is its paddling
 
-    def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
-        """Pitch range and speed ratios to the plain gait, and the gait's episode as the `reference` table."""
-        del make_policy  # the learned episode's metrics are given
-        gait, series = self.gait_episode(task)
-        return gait_comparison(metrics, gait), {"reference": series}
+    def __init__(self, *, test_seeds: Annotated[list[Annotated[int, Field(ge=1)]], Field(min_length=1)]) -> None:
+        self.test_seeds = list(test_seeds)
 
-    @staticmethod
-    def gait_episode(task) -> tuple[Metrics, Series]:
-        """One test episode of the plain gait (no action loop): its metrics and series."""
-        return run_episode(task, lambda observation: None)
+    def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
+        """The learned policy's test metrics, with its pitch range and speed as ratios to the plain gait's."""
+        del metrics  # the best training evaluation's, on seed 0: replaced by the held-out test's
+        learned, _, tables = self.tested(task, make_policy)
+        return learned, tables
+
+    def tested(self, task, make_policy: PolicyFactory) -> tuple[Metrics, Metrics, Tables]:
+        """The learned policy's test metrics (with the ratios to the gait's), the plain gait's, and their episodes."""
+        learned, episode = mean_over_episodes(task, make_policy, self.test_seeds)
+        gait, series = mean_over_episodes(task, lambda: lambda observation: None, self.test_seeds)
+        return {**learned, **gait_comparison(learned, gait)}, gait, {"reference": series, "test_episode": episode}
 
 
 class GaitAndTrim(PlainGait):
     """The learned pitch against the plain gait and the best constant loop: the `controllers` table, one row each.
 
-    With `summary_rows: controllers` a study gets one summary row per controller (gait only, best constant, learned).
+    All three swim the same held-out test episodes (`PlainGait`); the best constant loop is the one of the 10
+    that holds the band longest over them. With `summary_rows: controllers` a study gets one summary row per
+    controller (gait only, best constant, learned).
     """
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
         """The plain gait's comparison, the best constant loop, and the three controllers side by side."""
-        del make_policy  # the learned episode's metrics are given
-        gait, series = self.gait_episode(task)
-        best_action, best, _ = best_loop(try_loops(task, range(task.action_space.n)))
-        rows = {"gait_only": gait, "best_constant": best, "learned": metrics}
-        names = ("pitch_min_deg", "pitch_max_deg", "pitch_range_deg", "in_band_fraction", "steps_to_stable", "stable",
-                 "mean_forward_speed")  # fmt: skip
+        del metrics  # the best training evaluation's, on seed 0: replaced by the held-out test's
+        learned_and_ratios, gait, tables = self.tested(task, make_policy)
+        best_action, best, _ = best_loop(try_loops(task, range(task.action_space.n), self.test_seeds))
+        rows = {"gait_only": gait, "best_constant": best, "learned": learned_and_ratios}
+        names = [name for name, value in gait.items() if not isinstance(value, str)]
         table = {"controller": np.array(list(rows))}
         table.update({name: np.array([row[name] for row in rows.values()]) for name in names})
         table["action"] = np.array([-1, best_action, -1])
-        comparison = {**gait_comparison(metrics, gait), "best_constant_action": best_action}
-        return comparison, {"reference": series, "controllers": table}
+        return {**learned_and_ratios, "best_constant_action": best_action}, {**tables, "controllers": table}
 
 
 class Terrains(Reference):

@@ -7,7 +7,7 @@ fin to settle: α = λ φc), then all five parameters are refined together by bo
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import lmfit
 import numpy as np
@@ -45,6 +45,7 @@ class FitResult:
     residual_rms: float
     n_samples: int
     simulated: list[np.ndarray]
+    observed: dict = field(default_factory=dict)  # what the fitted model shows beside what it was fitted to
 
 
 def uniform_step(trace: FinTrace) -> float:

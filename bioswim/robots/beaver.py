@@ -72,6 +72,8 @@ class Beaver(BindsViews):
         tail_density_kg_m3: Positive,
         buoyancy_ratio: Annotated[float, Field(gt=0.5, lt=1.5)],
         cob_above_com_m: float,
+        cabin_pitch_drag_coef: NonNegative,
+        cabin_pitch_inertia_ratio: Annotated[float, Field(gt=0, le=5)],
         web_fold_deg: Annotated[float, Field(gt=0, le=120)],
         web_stiffness_nm_per_rad: NonNegative,
         web_damping_nms_per_rad: NonNegative,
@@ -113,12 +115,12 @@ class Beaver(BindsViews):
         self.cabin_mass_kg, self.cabin_length_m = cabin.mass_kg, cabin.length_m
 
         spec = new_spec(timestep_s, rho, water_viscosity_pa_s)
-        cabin_body = add_cabin(spec, cabin, rho)
+        cabin_body = add_cabin(spec, cabin, rho, cabin_pitch_drag_coef)
         record = Buoyancy()
         add_limbs(cabin_body, {**dims, "cabin_length_m": cabin.length_m}, leg_parts, tail, record)
         self.joint_limits_rad = add_servos(spec, record, limits_deg, servo_kp_nm_per_rad, servo_force_limit_nm,
                                            servo_speed_rad_s, servo_armature_kg_m2)  # fmt: skip
-        self.added_mass_kg = add_added_mass(spec, record, rho)
+        self.added_mass_kg = add_added_mass(spec, record, rho, cabin_pitch_inertia_ratio)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         self._scratch = mujoco.MjData(self.model)
@@ -187,14 +189,30 @@ class Beaver(BindsViews):
         self.rest_pose_rad = cycle[0].copy()
         self.reset()
 
-    def reset(self, rng: np.random.Generator | None = None, pose_rad: np.ndarray | None = None) -> None:
-        """At rest at the origin, level, the servos holding `pose_rad` (default `rest_pose_rad`); no randomness."""
+    def rest_pitch_rad(self, pose_rad: np.ndarray) -> float:
+        """The still-water equilibrium pitch of the robot holding a pose: its CoB straight above its CoM (rad)."""
+        com, cob = self.centres(pose_rad)
+        ahead, above = cob - com
+        return math.atan2(ahead, above)
+
+    def reset(
+        self, rng: np.random.Generator | None = None, pose_rad: np.ndarray | None = None, pitch_rad: float | None = None
+    ) -> None:
+        """At rest at the origin, the servos holding `pose_rad` (default `rest_pose_rad`); no randomness.
+
+        The cabin is pitched at `pitch_rad`, by default the pose's still-water equilibrium (as a robot left floating).
+        """
         del rng
         pose = self.rest_pose_rad if pose_rad is None else np.asarray(pose_rad, dtype=float)
         mujoco.mj_resetData(self.model, self.data)
         np.clip(pose, self._low, self._high, out=self._ctrl)
         self._qpos[self._servo_qpos] = self._ctrl
+        self._qpos[2] = self.rest_pitch_rad(self._ctrl) if pitch_rad is None else pitch_rad
         mujoco.mj_forward(self.model, self.data)
+
+    def apply_pitch_moment(self, moment_nm: float) -> None:
+        """An external pitch moment on the cabin, nose up positive, held until changed or reset (N·m)."""
+        self.data.qfrc_applied[2] = moment_nm
 
     def step(self, joint_targets_rad: np.ndarray, nstep: int = 1) -> None:
         """Hold the 7 servo targets (rad, command convention, clipped to the joint limits) for nstep physics steps."""
@@ -227,6 +245,10 @@ class Beaver(BindsViews):
     def pitch_rate(self) -> float:
         """Pitch rate of the cabin, nose up positive (rad/s)."""
         return float(self._qvel[2])
+
+    def pitch_fluid_moment(self) -> float:
+        """The water's pitch moment on the whole robot about the cabin's centre, nose up positive (N·m)."""
+        return float(self.data.qfrc_fluid[2])
 
     def joint_angles(self) -> np.ndarray:
         """The 7 servo angles in `JOINTS` order, command convention (rad)."""

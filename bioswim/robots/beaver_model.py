@@ -101,10 +101,10 @@ def new_spec(timestep_s: float, water_kg_m3: float, viscosity_pa_s: float) -> mu
     return spec
 
 
-def with_fluid(geom: mujoco.MjsGeom) -> mujoco.MjsGeom:
-    """Let MuJoCo's ellipsoid fluid model act on this geom."""
+def with_fluid(geom: mujoco.MjsGeom, angular_drag: float = FLUID_COEFS[2]) -> mujoco.MjsGeom:
+    """Let MuJoCo's ellipsoid fluid model act on this geom (its angular drag coefficient given)."""
     geom.fluid_ellipsoid = 1.0
-    geom.fluid_coefs = FLUID_COEFS
+    geom.fluid_coefs = [*FLUID_COEFS[:2], angular_drag, *FLUID_COEFS[3:]]
     return geom
 
 
@@ -114,8 +114,11 @@ def set_inertial(body: mujoco.MjsBody, mass: float, pos: list[float], inertia: l
     body.mass, body.ipos, body.inertia = mass, pos, inertia
 
 
-def add_cabin(spec: mujoco.MjSpec, cabin: Cabin, water_kg_m3: float) -> mujoco.MjsBody:
-    """The cabin on its planar root (slides x, z; pitch), one ellipsoid for the water, the float at its CoB."""
+def add_cabin(spec: mujoco.MjSpec, cabin: Cabin, water_kg_m3: float, pitch_drag_coef: float) -> mujoco.MjsBody:
+    """The cabin on its planar root (slides x, z; pitch), one ellipsoid for the water, the float at its CoB.
+
+    `pitch_drag_coef` is the ellipsoid's angular drag coefficient (MuJoCo's default: 1.5).
+    """
     half, radius = cabin.length_m / 2, cabin.radius_m
     body = spec.worldbody.add_body(name="cabin", pos=[0.0, 0.0, 0.0])
     body.add_joint(name="root_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
@@ -129,9 +132,8 @@ def add_cabin(spec: mujoco.MjSpec, cabin: Cabin, water_kg_m3: float) -> mujoco.M
         name="head", type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=[half - radius, 0, 0], size=[radius, 0, 0], material="head"
     )
     hull_size = [half, radius, radius]
-    with_fluid(
-        body.add_geom(name="hull", type=mujoco.mjtGeom.mjGEOM_ELLIPSOID, size=hull_size, group=3, rgba=[0, 0, 0, 0])
-    )
+    hull = body.add_geom(name="hull", type=mujoco.mjtGeom.mjGEOM_ELLIPSOID, size=hull_size, group=3, rgba=[0, 0, 0, 0])
+    with_fluid(hull, pitch_drag_coef)
     body.add_site(name="imu", pos=[0, 0, 0])
     axial = cabin.mass_kg * radius**2 / 2
     transverse = cabin.mass_kg * (3 * radius**2 + cabin.length_m**2) / 12
@@ -246,18 +248,20 @@ def add_servos(spec: mujoco.MjSpec, record: Buoyancy, limits_deg: dict, kp: floa
     return limits
 
 
-def add_added_mass(spec: mujoco.MjSpec, record: Buoyancy, water_kg_m3: float) -> dict[str, float]:
+def add_added_mass(spec: mujoco.MjSpec, record: Buoyancy, water_kg_m3: float, pitch_inertia_ratio: float) -> dict:
     """Added mass from a probe compile's virtual masses: the cabin's into its root's armature, the rest into bodies.
 
-    A plate keeps the inertia of its drag box (the inertia-box model reads it); every moving body's weight in
-    water is cancelled by its gravcomp. Returns the added mass of each (kg).
+    The cabin's added pitch inertia is `pitch_inertia_ratio` × its ellipsoid's (the hull is a cylinder with a
+    head, not an ellipsoid; its legs and tail move the water about it too). A plate keeps the inertia of its drag
+    box (the inertia-box model reads it); every moving body's weight in water is cancelled by its gravcomp.
+    Returns the added mass of each (kg).
     """
     probe = spec.compile()
     virtual_mass = {probe.geom(g).name: probe.geom_fluid[g, 6:12] * water_kg_m3 for g in range(probe.ngeom)}
     hull_mass, hull_inertia = virtual_mass["hull"][:3], virtual_mass["hull"][3:]
     spec.joint("root_x").armature = float(hull_mass[0])
     spec.joint("root_z").armature = float(hull_mass[2])
-    spec.joint("root_pitch").armature = float(hull_inertia[1])
+    spec.joint("root_pitch").armature = pitch_inertia_ratio * float(hull_inertia[1])
     added_mass = {"cabin_surge": float(hull_mass[0]), "cabin_heave": float(hull_mass[2])}
     for body_name, volume in record.displaced_m3.items():
         body = spec.body(body_name)

@@ -1,3 +1,4 @@
+# Written by `bioswim fit` from beaver.yaml: lines that say `fitted` hold fitted values, SI units.
 # The beaver-like robot of seed 000 in MuJoCo: a cabin with a hemispherical head, two 3-servo hind legs with
 # passive webs, a 1-servo tail, in still water (bioswim/robots/beaver.py explains each modelling choice).
 # SI units; degrees only in `*_deg` keys. Joint angles: each servo's zero is the leg hanging straight down.
@@ -10,10 +11,10 @@ thigh_radius_m: 0.016  # the thigh as a rod housing the knee servo; chosen
 calf_radius_m: 0.013  # the calf as a rod housing the ankle servo; chosen
 foot_radius_m: 0.005  # the foot's toe spine as a thin rod, as long as the web; chosen
 web_length_m: 0.075  # length of the web (paper, Table 1)
-web_width_m: 0.06  # the web's width; chosen (a rectangular plate)
+web_width_m: 0.03  # the web's width; fitted ± 0.00994 by `bioswim fit` on the paper's open-loop pitch ranges
 web_thickness_m: 0.003  # the web's thickness; chosen (a rubber membrane)
 tail_length_m: 0.24  # tail length (paper, Table 1)
-tail_width_m: 0.07  # the flat tail's width; chosen (a rectangular plate, flat as a beaver's)
+tail_width_m: 0.2  # the flat tail's width; fitted ± 0.114 by `bioswim fit` on the paper's open-loop pitch ranges
 tail_thickness_m: 0.006  # the tail's thickness; chosen
 hip_from_rear_m: 0.04  # the hips' distance ahead of the cabin's rear face; chosen
 hip_below_axis_m: 0.03  # the hips' depth below the cabin's axis; chosen
@@ -22,8 +23,10 @@ limb_density_kg_m3: 1200.0  # mean density of thigh, calf and foot (printed shel
 web_density_kg_m3: 1100.0  # the web's density (rubber); chosen
 tail_density_kg_m3: 1100.0  # the tail's density (an elastic, fairly hard material, paper §2.1); chosen
 buoyancy_ratio: 1.0  # buoyancy / weight: near-neutral, as a trimmed underwater robot; chosen
-cob_above_com_m: 0.01  # the centre of buoyancy above the cycle-averaged centre of mass; chosen: the paper gives none, and a CoB above the CoM makes the pitch statically stable
-web_fold_deg: 60.0  # how far the web folds back on the recovery (the hinge's open stop is at 0); chosen
+cob_above_com_m: 0.006286  # the centre of buoyancy above the cycle-averaged centre of mass; fitted ± 0.00113 by `bioswim fit` on the paper's open-loop pitch ranges
+cabin_pitch_drag_coef: 3.413  # the cabin ellipsoid's angular drag coefficient; fitted ± 8.93 by `bioswim fit` on the paper's open-loop pitch ranges
+cabin_pitch_inertia_ratio: 1.205  # the cabin's added pitch inertia as a multiple of its ellipsoid's; fitted ± 2.47 by `bioswim fit` on the paper's open-loop pitch ranges
+web_fold_deg: 55.76  # how far the web folds back on the recovery (the hinge's open stop is at 0); fitted ± 35.8 by `bioswim fit` on the paper's open-loop pitch ranges
 web_stiffness_nm_per_rad: 0.002  # the web's weak spring back to open; chosen
 web_damping_nms_per_rad: 0.0001  # the web hinge's own damping; chosen (the water damps it far more)
 servo_kp_nm_per_rad: 30.0  # the servos' position gain; chosen (saturates at 0.1 rad of error)

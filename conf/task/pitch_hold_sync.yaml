@@ -19,13 +19,19 @@ band_deg: 6.0  # the desired pitch band ±6° for synchronous swimming (paper §
 goal_pitch_deg: 0.0  # P_goal of eq. 11 and 14 (paper: level)
 control_dt_s: 0.25  # one action loop per control step; chosen (4 per paddling cycle, as the prototype)
 episode_steps: 100  # steps per episode (paper: 100 episodes × 100 steps)
+stable_after_steps: 30  # the test's steps judged for stability start after this many (paper: "it can swim stably after 30 steps")
 pitch_limit_deg: 45.0  # |pitch| beyond this ends the episode (`done`); chosen
-action_authority: 2.0  # × the paper's slopes (deg per action step); changed from the paper (×1): at ×1 the loops barely move this model's pitch
-action_center: 4.5  # the loop that is the plain gait; changed from the paper: eq. 17 adds act_max, read here as centring the loops on the plain gait
+action_authority: 1.0  # × the paper's slopes of eq. 18-19 (deg per action step): the paper's (×1)
+action_center: 0.0  # the loop that is the plain gait; paper: eq. 17's act_max is "the max value of action", the stored loop's own target, so loop 0 is the planned gait and loop a shifts it by a·k
 action_frame: leg  # the paper's eq. 18: its equal slopes move both feet alike only in each leg's own frame (servo frame: they cancel)
 weight_pitch: 1.0  # w_p of eq. 11; chosen (the paper gives no weights)
 weight_reach: 1.0  # w_r of eq. 12; chosen
 weight_stroke: 0.2  # w_a of eq. 15 (synchronous only); chosen
 weight_reward_trend: 0.2  # w_er of eq. 13; chosen
 weight_pitch_trend: 0.5  # w_ep of eq. 14; chosen
-settle_s: 2.0  # the plain gait paddles this long before an episode's first step, so the swim is under way; chosen
+settle_s: 0.0  # the plain gait paddles this long before an episode's first step; paper: its 100 test steps are a swim from rest
+initial_pitch_deg: 10.0  # an episode starts pitched up to this far off its still-water pitch, at random; chosen: a robot released by hand in a pool
+disturbance_ratio: 0.125  # std of the stirred flow's pitch moment, × the std of the plain gait's own paddling moment; chosen: an eighth, the weakest tried (0.1 to 0.2 in eighths and tenths) with which no constant loop clearly holds either band over 5 episodes (the paper's premise that the pitch needs control)
+disturbance_correlation_s: 3.0  # the stirred flow's correlation time; chosen: a few strokes (3 at 1 Hz)
+imu_noise_deg: 0.2  # std of the attitude sensor's pitch noise per sample; chosen: a MEMS attitude sensor's static accuracy
+imu_rate_hz: 20.0  # the attitude sensor's output rate, on its own clock; chosen: hobby attitude sensors output at 10-100 Hz

@@ -3,7 +3,7 @@
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 9-11
 description: DQN, double DQN, dueling DQN and D3QN holding the alternate gait's pitch
-runtime: about 10 minutes (20 runs of 10k env steps)
+runtime: about 17 minutes (20 runs of 10k env steps and 5 test episodes each; ≈ 50 s each)
 robot: beaver
 task: pitch_hold_alternate
 algo: d3qn

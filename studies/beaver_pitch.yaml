@@ -7,7 +7,7 @@
 paper: 000_6307eec33eeb28bd.txt
 figure: Fig. 8-11
 description: D3QN holds the beaver's pitch while it paddles, against the plain gait and the best constant loop
-runtime: about 5 minutes (10 runs of 10k env steps, ≈ 30 s each)
+runtime: about 9 minutes (10 runs of 10k env steps, then 5 test episodes of 12 controllers; ≈ 55 s each)
 robot: beaver
 task: pitch_hold_sync
 algo: d3qn

@@ -2,7 +2,7 @@
 
 A value of a robot, task or algo entry carries its tag in its YAML comment, after a semicolon or first:
 
-    timestep_s: 0.02  # the paper's 20 ms; changed from the paper (backward Euler): integrated exactly
+    integrator: exact  # changed from the paper (backward Euler): servo and fin integrated exactly
     cabin_radius_m: 0.06  # the cabin cylinder's radius; chosen: its length follows from buoyancy_ratio
     lambda_gain: 0.46  # λ of eq. 3 (paper, Fig. 2; fitted: lmfit on the fin traces)
 

@@ -90,6 +90,10 @@ OVERRIDE_CASES = {
         ["study=fish_speed", "algo.waveform=zigzag"],
         ["algo.waveform", "zigzag", "square", "sine", "triangle"],
     ),
+    "unknown_integrator": (
+        ["study=fish_speed", "robot.integrator=rk4"],
+        ["robot.integrator", "rk4", "exact", "backward_euler", "semi_implicit_euler"],
+    ),
     "negative_seed": (["study=fish_speed", "seed=-1"], ["seed", "-1", "non-negative"]),
     "robot_the_task_is_not_for": (
         ["study=fish_speed", "robot=beaver"],

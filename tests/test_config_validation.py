@@ -58,6 +58,7 @@ VALID: dict[str, dict[str, st.SearchStrategy[Any]]] = {
         "flow_speed_m_s": at_least(0),
         "command_limit_deg": positive(90),
         "timestep_s": positive(0.1),
+        "integrator": st.sampled_from(["exact", "backward_euler", "semi_implicit_euler"]),
         "speed_bound_m_s": positive(),
     },
     "task": {

@@ -78,7 +78,7 @@ def test_a_value_the_paper_names_matches_or_says_it_was_changed(paper, quote, co
 def test_the_deviations_a_report_lists_are_tagged_values_of_the_study_configs():
     deviations = study_deviations(load_study(list_studies()["fish_speed"]))
     changed = {d.key for d in deviations if d.tag == "changed from the paper"}
-    assert {"flow_speed_m_s", "timestep_s"} <= changed
+    assert {"flow_speed_m_s", "integrator"} <= changed
     beaver = {d.key: d.tag for d in study_deviations(load_study(list_studies()["beaver_pitch"]))}
     assert "changed from the paper" not in beaver.values()  # the paper's slopes and loops (eq. 17-19)
     assert beaver["cob_above_com_m"] == "fitted" and beaver["disturbance_ratio"] == "chosen"

@@ -20,13 +20,14 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from typing import Annotated
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import Field
 from scipy.linalg import expm
 
 from bioswim.robots.divergence import Diverged
+from bioswim.robots.fish_ode_schemes import STEPS
 
 Positive = Annotated[float, Field(gt=0)]
 
@@ -35,7 +36,9 @@ Positive = Annotated[float, Field(gt=0)]
 class FishCoefficients:
     """Per-step constants of the discretized model, shared by the scalar and the batched paths."""
 
+    integrator: str  # "exact", or a scheme of `bioswim.robots.fish_ode_schemes`
     servo_smoothing: float  # Δ (rad)
+    servo_speed: float  # Ω (rad/s)
     servo_decay: float  # exp(−Ω h / Δ)
     fin_gain: float  # λ
     fin_stiffness: float  # ω0² (1/s²)
@@ -68,6 +71,7 @@ class FishODE:
 
     # the readouts a task records, in order (each a method of the same name)
     READOUTS = ("position", "forward_speed", "fin_angle", "fin_rate", "servo_angle", "thrust_per_mass")
+    STATE = ("servo", "fin", "fin_rate", "position", "speed", "thrust")  # a BatchIntegrator's arrays
 
     def __init__(
         self,
@@ -83,6 +87,7 @@ class FishODE:
         flow_speed_m_s: Annotated[float, Field(ge=0)],
         command_limit_deg: Annotated[float, Field(gt=0, le=90)],
         timestep_s: Annotated[float, Field(gt=0, le=0.1)],
+        integrator: Literal["exact", "backward_euler", "semi_implicit_euler"],
         speed_bound_m_s: Positive,
     ) -> None:
         self.command_limit_rad = math.radians(command_limit_deg)
@@ -91,7 +96,9 @@ class FishODE:
         self.speed_bound_m_s = speed_bound_m_s
         transition, hold, ramp = fin_step_matrices(fin_natural_frequency_rad_s, fin_damping, timestep_s)
         self.coefficients = FishCoefficients(
+            integrator=integrator,
             servo_smoothing=servo_smoothing_rad,
+            servo_speed=servo_speed_rad_s,
             servo_decay=math.exp(-servo_speed_rad_s * timestep_s / servo_smoothing_rad),
             fin_gain=fin_gain,
             fin_stiffness=fin_natural_frequency_rad_s**2,
@@ -126,6 +133,9 @@ class FishODE:
         c = self.coefficients
         limit = self.command_limit_rad
         command = min(max(command_rad, -limit), limit)
+        if c.integrator != "exact":
+            self._step_scheme(command, nstep)
+            return
         (t00, t01), (t10, t11) = c.transition
         h0, h1 = c.hold
         r0, r1 = c.ramp
@@ -155,6 +165,21 @@ class FishODE:
         self._position, self._speed, self._thrust = position, speed, thrust
         if not abs(speed) <= self.speed_bound_m_s:  # also catches NaN
             raise Diverged(f"forward speed {speed!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
+
+    def _step_scheme(self, command: float, nstep: int) -> None:
+        """The scalar step by one of the step-by-step schemes: the batched path, for one fish."""
+        fish = BatchIntegrator(self.coefficients, 1)
+        for name, value in zip(self.STATE, (self._servo, self._fin, self._fin_rate, self._position, self._speed,
+                                            self._thrust), strict=True):  # fmt: skip
+            getattr(fish, name)[0] = value
+        with np.errstate(over="ignore", invalid="ignore"):
+            for _ in range(nstep):
+                fish.step(np.array([command]))
+        self._servo, self._fin, self._fin_rate, self._position, self._speed, self._thrust = (
+            float(getattr(fish, name)[0]) for name in self.STATE
+        )
+        if not abs(self._speed) <= self.speed_bound_m_s:  # also catches NaN
+            raise Diverged(f"forward speed {self._speed!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
 
     def position(self) -> float:
         """Body position x along the tunnel, upstream positive (m)."""
@@ -223,8 +248,11 @@ class BatchIntegrator:
         return out
 
     def step(self, command: np.ndarray) -> None:
-        """One integration step of every fish under its held command (B,)."""
+        """One integration step of every fish under its held command (B,), by the model's integrator."""
         c = self.c
+        if c.integrator != "exact":
+            STEPS[c.integrator](self, command, c)
+            return
         a, b, d, e = self._scratch
         servo, fin_command, fin_ramp = self.servo, self.fin_inputs[2], self.fin_inputs[3]
         # servo, exact: a ← command − Δ asinh(sinh((command − servo)/Δ) decay)

@@ -10,5 +10,6 @@ drag_coefficient: 0.254  # Cd in eq. 5; chosen: the paper gives no value, this i
 mass_kg: 1.0  # m in eq. 5; chosen: the paper gives no value, its authors' simulation code used 1 (dimensionless units)
 flow_speed_m_s: 0.06  # U, the opposing water-tunnel flow (paper, section III: 60 mm/s); changed from the paper: drag acts on the speed through the water, x' + U (eq. 5 has no flow term)
 command_limit_deg: 60.0  # the servo's range, φc ∈ [−60°, 60°] (paper, section IV.A)
-timestep_s: 0.02  # integration step, the paper's 20 ms; changed from the paper (backward Euler): servo and fin integrated exactly, the body by Heun's method
+timestep_s: 0.02  # integration step (paper: its simulator's 20 ms)
+integrator: exact  # changed from the paper (backward Euler): servo and fin integrated exactly, the body by Heun's method; backward_euler is the paper's scheme, semi_implicit_euler the anchors' (bioswim/robots/fish_ode_schemes.py)
 speed_bound_m_s: 100.0  # a speed beyond this means the simulation diverged; chosen

@@ -120,7 +120,7 @@ def test_provenance_is_recorded_in_the_study_folder(tmp_path):
     assert "## Provenance" in (folder / "report.md").read_text()
 
 
-def test_forked_local_workers_give_the_sequential_summary_and_a_failure_stays_a_result(tmp_path, monkeypatch):
+def test_forked_local_workers_give_the_sequential_summary_and_a_failure_stays_a_result(tmp_path, monkeypatch, capsys):
     common = ["study=fish_speed", "profile=smoke", "algo.frequency_hz=0.5,1.0,2.0,4.0"]
     assert main(["run", *common, f"hydra.sweep.dir={tmp_path / 'sequential'}"]) == 0
     assert main(["run", *common, "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path / 'forked'}"]) == 0
@@ -138,5 +138,7 @@ def test_forked_local_workers_give_the_sequential_summary_and_a_failure_stays_a_
     monkeypatch.setattr(waveform.Waveform, "execute", fails_at_2_hz)  # inherited by the forked workers
     folder = tmp_path / "failing"
     assert main(["run", *common, "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={folder}"]) == 1
+    shown = [line for line in capsys.readouterr().out.splitlines() if line.startswith("  failed: ")]
+    assert len(shown) == 3 and all("RuntimeError: boom at 2 Hz" in line and "error.log)" in line for line in shown)
     failed = [p for p in folder.glob("runs/*/result.json") if "boom at 2 Hz" in p.read_text()]
     assert len(failed) == 3 and len(list(folder.glob("runs/*/result.json"))) == 12  # 3 waves × 4 frequencies

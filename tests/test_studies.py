@@ -189,9 +189,11 @@ def test_killed_study_resumes_to_the_same_summary(tmp_path):
     assert (killed / "summary.csv").read_bytes() == (tmp_path / "whole" / "summary.csv").read_bytes()
 
 
-def test_a_diverging_run_is_recorded_and_the_study_goes_on(tmp_path):
+def test_a_diverging_run_is_recorded_and_the_study_goes_on(tmp_path, capsys):
     args = ["study=fish_speed", "profile=smoke", "robot.speed_bound_m_s=5", "robot.thrust_coefficient=0.0129,1000"]
     assert run_cli("run", *args, f"hydra.sweep.dir={tmp_path}") == 1
+    shown = [line for line in capsys.readouterr().out.splitlines() if line.startswith("  diverged: ")]
+    assert shown and all("thrust_coefficient=1000" in line and "bound" in line for line in shown)
     summary = pd.read_csv(tmp_path / "summary.csv")
     assert set(summary["status"]) == {"ok", "diverged"}
     diverged = summary[summary["status"] == "diverged"]

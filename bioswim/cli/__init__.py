@@ -137,10 +137,30 @@ def render_command(run_dir: Path, out: Path | None, fps: float) -> int:
     return 0
 
 
+SHOWN_FAILURES = 10  # failed runs the console names one by one; the report lists them all
+
+
+def failure_lines(study_dir: Path, outcome) -> list[str]:
+    """One line per run that did not finish: its status, its error's first line and where its error.log is."""
+    runs = outcome.runs()
+    failed = runs[runs["status"] != "ok"]
+    lines = []
+    for _, row in failed.head(SHOWN_FAILURES).iterrows():
+        error = str(row.get("error", "") or "").strip().splitlines()
+        log = study_dir / "runs" / row["run"] / "error.log"
+        where = f"  ({log})" if log.is_file() else ""
+        lines.append(f"  {row['status']}: {row['run']}: {error[0] if error else 'no error recorded'}{where}")
+    if len(failed) > SHOWN_FAILURES:
+        lines.append(f"  ... and {len(failed) - SHOWN_FAILURES} more (report.md lists every run that did not finish)")
+    return lines
+
+
 def print_outcome(study_dir: Path, outcome) -> None:
-    """The profile, the claims (the paper's, then bioswim's own) with their verdicts, and where the report is."""
+    """The profile, the runs that did not finish, the claims (the paper's, then bioswim's own), the report."""
     print(f"\n{outcome.spec.name} [profile {outcome.profile}: {outcome.spec.profile_description(outcome.profile)}]")
     print(f"{outcome.counts_text()} in {study_dir}")
+    for line in failure_lines(study_dir, outcome):
+        print(line)
     width = max((len(c["id"]) for c in outcome.claims), default=5)
     for claim in sorted(outcome.claims, key=lambda c: c["kind"] != "paper"):
         own = "  (bioswim's own check)" if claim["kind"] == "bioswim" else ""

@@ -90,6 +90,14 @@ OVERRIDE_CASES = {
         ["study=fish_speed", "algo.waveform=zigzag"],
         ["algo.waveform", "zigzag", "square", "sine", "triangle"],
     ),
+    "sb3_hyperparameter_of_the_wrong_type": (
+        ["study=fish_ppo", "algo.hyperparameters.n_steps=abc"],
+        ["algo.hyperparameters.n_steps", "abc", "expected int", "PPO"],
+    ),
+    "sb3_learning_rate_not_a_number": (
+        ["study=fish_ppo", "algo.hyperparameters.learning_rate=fast"],
+        ["algo.hyperparameters.learning_rate", "expected float | Callable"],
+    ),
     "unknown_integrator": (
         ["study=fish_speed", "robot.integrator=rk4"],
         ["robot.integrator", "rk4", "exact", "backward_euler", "semi_implicit_euler"],

@@ -9,7 +9,7 @@ from typing import Annotated, Any
 
 import numpy as np
 import yaml
-from pydantic import Field
+from pydantic import ConfigDict, Field, PydanticSchemaGenerationError, TypeAdapter, ValidationError
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from bioswim.config import import_target
@@ -67,9 +67,12 @@ class SB3Learner:
         if not (inspect.isclass(algorithm) and hasattr(algorithm, "learn")):
             raise ConfigError(f"algo.algorithm={algo['algorithm']!r}: not an SB3-style algorithm class")
         allowed = constructor_parameters(algorithm) - SET_BY_BIOSWIM
-        for name in algo["hyperparameters"] or {}:
+        for name, value in (algo["hyperparameters"] or {}).items():
             if name not in allowed:
                 raise ConfigError(f"unknown key algo.hyperparameters.{name}; allowed: {', '.join(sorted(allowed))}")
+            check_hyperparameter(
+                algorithm, name, tuple(value) if name == "train_freq" and isinstance(value, list) else value
+            )
 
     def build(self, task, seed: int, tensorboard_dir: Path | None = None):
         """The SB3 model on n_envs copies of the task.
@@ -172,6 +175,36 @@ def constructor_parameters(cls: type) -> set[str]:
         if not any(p.kind == p.VAR_KEYWORD for p in parameters):
             break
     return names
+
+
+def parameter_type(cls: type, name: str) -> Any:
+    """The annotated type of a keyword of cls's constructor (through the bases its **kwargs reach); Any if none.
+
+    An annotation left as text (a postponed one) is not resolved: nothing is checked against it.
+    """
+    for klass in cls.__mro__:
+        if "__init__" in vars(klass) and name in (parameters := inspect.signature(klass.__init__).parameters):
+            annotation = parameters[name].annotation
+            return Any if annotation is inspect.Parameter.empty or isinstance(annotation, str) else annotation
+    return Any
+
+
+def check_hyperparameter(cls: type, name: str, value: Any) -> None:
+    """Reject a hyperparameter whose value is not of the type the algorithm's constructor declares (strictly)."""
+    expected = parameter_type(cls, name)
+    if expected is Any:
+        return
+    try:
+        TypeAdapter(expected, config=ConfigDict(arbitrary_types_allowed=True)).validate_python(value, strict=True)
+    except ValidationError:
+        shown = getattr(expected, "__name__", None) or str(expected).replace("typing.", "").replace(
+            "collections.abc.", ""
+        )
+        raise ConfigError(
+            f"algo.hyperparameters.{name}={value!r}: expected {shown} ({cls.__name__}'s {name})"
+        ) from None
+    except PydanticSchemaGenerationError:
+        return
 
 
 def as_columns(columns: dict[str, list[float]]) -> dict[str, np.ndarray]:

@@ -7,8 +7,8 @@ centre of buoyancy's height over the centre of mass, the web's width and fold, t
 inertia, the tail's width) are fitted within physical bounds to the four range ends and to "synchronous is
 faster" by bounded least squares (lmfit), from several starts. Six parameters from five observations are not
 unique: a weak pull toward each parameter's prior (the value chosen before the fit) makes them so. Each plain
-gait swims the paper's test: 100 control steps at the paper's action slopes, from rest at the start pose's
-still-water pitch, in calm water with an exact sensor (`IDENTIFICATION`). The web's drag coefficient is the
+gait (no action loop) swims the paper's test: 100 control steps from rest at the start pose's still-water
+pitch, in calm water with an exact sensor (`IDENTIFICATION`). The web's drag coefficient is the
 inertia-box model's (1, on its face), so its width carries area and coefficient together.
 """
 
@@ -25,9 +25,8 @@ from bioswim.fit.fin import FitError, FitResult
 TASKS = {"synchronous": "pitch_hold_sync", "alternate": "pitch_hold_alternate"}
 PAPER_RANGES_DEG = {"synchronous": (-3.0, 16.0), "alternate": (-1.0, 16.0)}  # paper §3.2, without RL
 SPEED_SCALE = 0.1  # a 10% shortfall of "synchronous is faster" weighs as much as 1° off a range end
-# the paper's test of the plain gaits: its slopes, from rest, calm water, an exact sensor, 100 steps
+# the paper's test of the plain gaits: from rest, calm water, an exact sensor, 100 steps
 IDENTIFICATION = {
-    "action_authority": 1.0,
     "settle_s": 0.0,
     "initial_pitch_deg": 0.0,
     "disturbance_ratio": 0.0,

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from bioswim.provenance import code_version
 
@@ -76,6 +77,32 @@ def finished_config_hash(run_dir: Path) -> str | None:
     """The config hash a run ended `ok` with (a rerun with that config may skip it), or None."""
     result = read_result(run_dir)
     return result.get("config_hash") if result is not None and result["status"] == "ok" else None
+
+
+def flat_items(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested config as {dotted.key: value}."""
+    items: dict[str, Any] = {}
+    for key, value in config.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            items.update(flat_items(value, f"{name}."))
+        else:
+            items[name] = value
+    return items
+
+
+def runs_replaced(study_dir: Path, run_names: list[str], configs: list[dict]) -> dict[str, list[str]]:
+    """Finished runs whose planned config differs from the one they finished with: run → the keys that differ."""
+    replaced = {}
+    for name, config in zip(run_names, configs, strict=True):
+        finished = finished_config_hash(study_dir / "runs" / name)
+        if finished is None or finished == config_hash(config):
+            continue
+        path = study_dir / "runs" / name / CONFIG
+        old = flat_items(yaml.safe_load(path.read_text())) if path.is_file() else {}
+        new = flat_items(config)
+        replaced[name] = sorted(key for key in old.keys() | new.keys() if old.get(key) != new.get(key))
+    return replaced
 
 
 def write_series(path: Path, columns: dict[str, Any]) -> None:

@@ -19,7 +19,7 @@ from bioswim.config import CONF_DIR, import_target
 from bioswim.errors import ConfigError
 from bioswim.lock import study_lock
 from bioswim.provenance import PROVENANCE, now, provenance
-from bioswim.records import settle_stale_runs, write_atomic
+from bioswim.records import runs_replaced, settle_stale_runs, write_atomic
 from bioswim.study import StudyOutcome, aggregate
 from bioswim.sweep.plan import SweepPlan, plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
@@ -28,9 +28,10 @@ from bioswim.sweep.study_spec import list_studies, load_study
 class StudyRunner:
     """Runs studies from Hydra overrides (`study=NAME key=value ...`) into their study folders."""
 
-    def __init__(self, config_dirs: list[Path], rerun_stale: bool = False) -> None:
+    def __init__(self, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False) -> None:
         self.config_dirs = list(config_dirs)
         self.rerun_stale = rerun_stale  # run again the finished runs of another commit (else: keep, and say so)
+        self.force = force  # replace finished runs whose config the overrides change (else: refuse, exit 2)
 
     def config_dirs_of(self, overrides: list[str]) -> list[Path]:
         """The runner's config folders, then those a `hydra.searchpath` override names."""
@@ -48,6 +49,7 @@ class StudyRunner:
         """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""
         plan = self.plan(overrides)
         with study_lock(plan.sweep_dir):
+            self.refuse_to_replace(plan)
             settle_stale_runs(plan.sweep_dir, plan.run_names, self.rerun_stale)
             plan.write(command)
             started = now()
@@ -56,6 +58,18 @@ class StudyRunner:
             launch_hydra(plan.hydra_argv(), self.config_dirs_of(overrides)[:1])
             write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
             return aggregate(plan.sweep_dir), plan.sweep_dir
+
+    def refuse_to_replace(self, plan: SweepPlan) -> None:
+        """A ConfigError (nothing written) if the sweep would rerun finished runs with another config, unforced."""
+        replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
+        if not replaced or self.force:
+            return
+        keys = sorted({key for changed in replaced.values() for key in changed})
+        shown = ", ".join(keys[:5]) + (f" and {len(keys) - 5} more" if len(keys) > 5 else "")
+        raise ConfigError(
+            f"{len(replaced)} finished runs in {plan.sweep_dir} have another {shown}: give these runs their own "
+            "hydra.sweep.dir=..., or add --force to replace them"
+        )
 
     def reproduce(
         self, names: list[str], profile: str, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]

@@ -99,7 +99,8 @@ def test_a_full_disk_fails_the_run_cleanly_and_keeps_earlier_records(tmp_path, m
         real(path, columns)
 
     monkeypatch.setattr("bioswim.run.write_series", full_disk)
-    assert main(["run", "study=fish_speed", "profile=smoke", "task.episode_s=9", f"hydra.sweep.dir={folder}"]) == 1
+    replacing = ["run", "study=fish_speed", "profile=smoke", "task.episode_s=9", f"hydra.sweep.dir={folder}", "--force"]
+    assert main(replacing) == 1
     failed = [p for p in folder.glob("runs/*/result.json") if '"failed"' in p.read_text()]
     assert failed and all("No space left on device" in p.read_text() for p in failed)
     assert set(before) == set(folder.glob("runs/*/result.json"))  # nothing lost, nothing half-written

@@ -157,11 +157,18 @@ def test_rerun_skips_finished_runs_and_says_which_it_runs_again(tmp_path, capsys
     assert run_cli(*args) == 0
     assert [p.stat().st_mtime_ns for p in results] == stamps
     assert "running it again" not in capsys.readouterr().err
-    # a changed config is not the same run: it is rerun, and the rerun says so for each
-    assert run_cli(*args, "task.reward_window_s=0.5") == 0
+    # a changed config is not the same run: refused (exit 2, nothing touched), naming the key, unless forced
+    summary = (tmp_path / "summary.csv").read_bytes()
+    assert run_cli(*args, "task.reward_window_s=0.5") == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"bioswim: error: {len(results)} finished runs in ") and "task.reward_window_s" in err
+    assert "--force" in err and err.count("\n") == 1
+    assert [p.stat().st_mtime_ns for p in results] == stamps and (tmp_path / "summary.csv").read_bytes() == summary
+    assert run_cli(*args, "task.reward_window_s=0.5", "--force") == 0
     assert all(p.stat().st_mtime_ns != s for p, s in zip(results, stamps, strict=True))
     err = capsys.readouterr().err
     assert err.count("finished with another config; running it again") == len(results)
+    assert run_cli(*args, "task.reward_window_s=0.5") == 0  # the same config again: resumed, nothing refused
 
 
 def test_killed_study_resumes_to_the_same_summary(tmp_path):

@@ -35,6 +35,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     reproduce.add_argument("--outputs", type=Path, default=Path("outputs"), help="where the study folders go")
     reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
     reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
+    reproduce.add_argument("--force", action="store_true", help="replace finished runs whose config changed")
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
     add_fit_parser(commands)
@@ -45,7 +46,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if argv[:1] == ["run"]:
             args = run_parser().parse_intermixed_args(argv[1:])
-            return run_command(args.overrides, [args.config_dir] if args.config_dir else [], argv, args.rerun_stale)
+            config_dirs = [args.config_dir] if args.config_dir else []
+            return run_command(args.overrides, config_dirs, argv, rerun_stale=args.rerun_stale, force=args.force)
         args = parser.parse_args(argv)
         if args.command == "list":
             return list_command(args.config_dir)
@@ -56,7 +58,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             return fit_command(args)
         if args.command == "reproduce":
-            return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale)
+            return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale, args.force)
         return report_command(args.path)
     except ConfigError as exc:
         print(f"bioswim: error: {exc}", file=sys.stderr)
@@ -69,6 +71,7 @@ def run_parser() -> argparse.ArgumentParser:
     run.add_argument("--config-dir", "-cd", type=Path, help="a folder with your own conf groups and studies/")
     run.add_argument("--multirun", "-m", action="store_true", help="accepted from Hydra habit: run always sweeps")
     run.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
+    run.add_argument("--force", action="store_true", help="replace finished runs whose config the overrides change")
     run.add_argument("overrides", nargs="*", help="Hydra overrides: study=NAME, key=value, key=a,b,c")
     return run
 
@@ -87,16 +90,20 @@ def list_command(config_dirs: list[Path]) -> int:
     return 0
 
 
-def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str], rerun_stale: bool = False) -> int:
+def run_command(
+    overrides: list[str], config_dirs: list[Path], argv: list[str], rerun_stale: bool = False, force: bool = False
+) -> int:
     """Plan and validate the sweep, run it through Hydra, aggregate the study folder, print the claims."""
     from bioswim.study_runner import StudyRunner
 
-    outcome, study_dir = StudyRunner(config_dirs, rerun_stale).run(overrides, ["bioswim", *argv])
+    outcome, study_dir = StudyRunner(config_dirs, rerun_stale, force).run(overrides, ["bioswim", *argv])
     print_outcome(study_dir, outcome)
     return 0 if outcome.all_ok() else 1
 
 
-def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], rerun_stale: bool = False) -> int:
+def reproduce_command(
+    words: list[str], outputs: Path, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False
+) -> int:
     """Run the named studies (default: every one) at a profile, skipping finished runs; write REPRODUCTION.md."""
     from bioswim.records import write_atomic
     from bioswim.reproduction import REPRODUCTION, render_reproduction
@@ -108,7 +115,7 @@ def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], 
     if bad is not None:
         raise ConfigError(f"reproduce takes study names and profile=NAME; got {bad}")
     profile = profiles[-1] if profiles else "full"
-    results, all_ok = StudyRunner(config_dirs, rerun_stale).reproduce(names, profile, outputs, print_outcome)
+    results, all_ok = StudyRunner(config_dirs, rerun_stale, force).reproduce(names, profile, outputs, print_outcome)
     write_atomic(outputs / REPRODUCTION, render_reproduction(results, profile, outputs))
     print(f"\nreproduction: {outputs / REPRODUCTION}")
     return 0 if all_ok else 1

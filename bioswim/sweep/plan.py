@@ -37,14 +37,15 @@ class SweepPlan:
     swept_keys: list[str] = field(default_factory=list)  # the keys that name the runs, in the study's order
     run_names: list[str] = field(default_factory=list)  # runs/<name> of every job, in launch order
     jobs: list[list[str]] = field(default_factory=list)  # every job's overrides, in launch order
+    configs: list[dict] = field(default_factory=list)  # every job's resolved config, once validated
 
     def hydra_argv(self) -> list[str]:
         """The command line to hand to Hydra (multirun)."""
         return ["--multirun", *self.overrides, *self.hydra_overrides]
 
     def validate(self, config_dirs: list[Path]) -> None:
-        """Compose and validate every job's config; the first problem is a ConfigError naming its key."""
-        validate_jobs(self.jobs, self.hydra_overrides, config_dirs)
+        """Compose, validate and keep (resolved) every job's config; a problem is a ConfigError naming its key."""
+        self.configs = validate_jobs(self.jobs, self.hydra_overrides, config_dirs)
 
     def write(self, command: list[str]) -> None:
         """Record the plan in the study folder: the study file as run, the command and the runs expected."""
@@ -210,8 +211,8 @@ def _primary_config(parsed: list[Override], hydra_overrides: list[str], config_d
         GlobalHydra.instance().clear()
 
 
-def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs: list[Path]) -> None:
-    """Compose and validate every job's config; the first problem is a ConfigError naming its key."""
+def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs: list[Path]) -> list[dict]:
+    """Compose and validate every job's config: each resolved; the first problem is a ConfigError naming its key."""
     base = _searchpath(config_dirs) + hydra_overrides
     GlobalHydra.instance().clear()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
@@ -220,6 +221,7 @@ def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs
             compose_groups=lambda groups: compose("config", overrides=base + groups),
             group_exists=loader.repository.group_exists,
         )
+        configs = []
         for job in jobs:
             try:
                 cfg = composer.compose(job)
@@ -228,6 +230,8 @@ def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs
             except (ConfigCompositionException, OmegaConfBaseException, HydraException) as exc:
                 raise ConfigError(_composition_message(exc, job, composer)) from None
             validate_run_config(cfg)
+            configs.append(OmegaConf.to_container(cfg, resolve=True))
+    return configs
 
 
 def _missing_config_message(exc: MissingConfigException, config_dirs: list[Path]) -> str:

@@ -26,6 +26,7 @@ from omegaconf import DictConfig, OmegaConf
 from bioswim.algos.base import Algo, PolicyAlgo
 from bioswim.config import build_component, import_target, validate_run_config
 from bioswim.errors import ConfigError
+from bioswim.interrupts import interruptible
 from bioswim.provenance import code_version
 from bioswim.records import (
     COMMAND,
@@ -105,7 +106,8 @@ def execute_run(cfg: DictConfig) -> str:
         write_atomic(run_dir / CONFIG, OmegaConf.to_yaml(cfg, resolve=True))
         write_atomic(run_dir / COMMAND, run_command(run_dir) + "\n")
         record["params"] = job_params(cfg)
-        metrics, tables = build_and_execute(cfg, run_dir)
+        with interruptible():  # Ctrl-C or SIGTERM stops the run here: it leaves no record
+            metrics, tables = build_and_execute(cfg, run_dir)
         bad = [n for n, v in metrics.items() if isinstance(v, float | np.floating) and not math.isfinite(v)]
         if bad:
             raise Diverged(f"non-finite metrics: {', '.join(bad)}")

@@ -16,7 +16,8 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from bioswim.config import CONF_DIR, import_target
-from bioswim.errors import ConfigError
+from bioswim.errors import ConfigError, StudyInterrupted, Terminated
+from bioswim.interrupts import stop_if_requested
 from bioswim.lock import study_lock
 from bioswim.provenance import PROVENANCE, now, provenance
 from bioswim.records import runs_replaced, settle_stale_runs, write_atomic
@@ -55,7 +56,13 @@ class StudyRunner:
             started = now()
             record = plan.sweep_dir / PROVENANCE
             write_atomic(record, json.dumps(provenance(command, started), indent=1) + "\n")
-            launch_hydra(plan.hydra_argv(), self.config_dirs_of(overrides)[:1])
+            try:
+                launch_hydra(plan.hydra_argv(), self.config_dirs_of(overrides)[:1])
+                stop_if_requested()  # a signal noted while forked workers ran to the end of their chunks
+            except KeyboardInterrupt as stop:  # the run under way leaves no record; what finished is aggregated
+                outcome = aggregate(plan.sweep_dir)
+                finished = int((outcome.runs()["status"] != "missing").sum())
+                raise StudyInterrupted(finished, len(plan.run_names), isinstance(stop, Terminated)) from None
             write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
             return aggregate(plan.sweep_dir), plan.sweep_dir
 

@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 # bottom to top: a room may import the rooms of the layers below its own, never its own layer's others or above
 LAYERS = [
     {"errors"},
-    {"provenance", "config", "lock"},
+    {"provenance", "config", "lock", "interrupts"},
     {"entries"},  # builds from conf/ what a _target_ names (imported by name, not by module)
     {"records", "deviations"},
     {"robots"},  # physics only

@@ -171,6 +171,29 @@ def test_rerun_skips_finished_runs_and_says_which_it_runs_again(tmp_path, capsys
     assert run_cli(*args, "task.reward_window_s=0.5") == 0  # the same config again: resumed, nothing refused
 
 
+@pytest.mark.parametrize(("stop", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_ctrl_c_or_sigterm_keeps_what_finished_says_so_and_a_rerun_resumes(tmp_path, stop, code):
+    sweep = ["study=fish_speed", "profile=smoke", "task.episode_s=100"]
+    sweep.append("algo.frequency_hz=" + ",".join(f"{0.2 * i:.1f}" for i in range(1, 31)))
+    command = [sys.executable, "-m", "bioswim.cli", "run", *sweep, f"hydra.sweep.dir={tmp_path}"]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while len(list(tmp_path.glob("runs/*/result.json"))) < 10 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    process.send_signal(stop)
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == code
+    finished = len(list(tmp_path.glob("runs/*/result.json")))
+    assert err.strip().splitlines()[-1] == (
+        f"bioswim: interrupted: {finished} of 90 runs finished; rerun the same command to resume"
+    )
+    assert "Traceback" not in err
+    summary = pd.read_csv(tmp_path / "summary.csv")  # what finished, aggregated
+    assert (summary["status"] == "ok").sum() == finished and (summary["status"] == "missing").sum() == 90 - finished
+    assert run_cli("run", *sweep, f"hydra.sweep.dir={tmp_path}") == 0
+    assert len(list(tmp_path.glob("runs/*/result.json"))) == 90
+
+
 def test_killed_study_resumes_to_the_same_summary(tmp_path):
     sweep = [
         "study=fish_speed",

@@ -9,7 +9,8 @@ from importlib.metadata import version
 from pathlib import Path
 
 from bioswim.cli.fit_parser import add_fit_parser
-from bioswim.errors import ConfigError
+from bioswim.errors import ConfigError, StudyInterrupted, Terminated
+from bioswim.interrupts import orderly_signals
 
 USAGE = """\
 bioswim list                               the studies, with their paper and figure
@@ -47,7 +48,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if argv[:1] == ["run"]:
             args = run_parser().parse_intermixed_args(argv[1:])
             config_dirs = [args.config_dir] if args.config_dir else []
-            return run_command(args.overrides, config_dirs, argv, rerun_stale=args.rerun_stale, force=args.force)
+            with orderly_signals():
+                return run_command(args.overrides, config_dirs, argv, rerun_stale=args.rerun_stale, force=args.force)
         args = parser.parse_args(argv)
         if args.command == "list":
             return list_command(args.config_dir)
@@ -58,11 +60,18 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             return fit_command(args)
         if args.command == "reproduce":
-            return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale, args.force)
+            with orderly_signals():
+                return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale, args.force)
         return report_command(args.path)
     except ConfigError as exc:
         print(f"bioswim: error: {exc}", file=sys.stderr)
         return 2
+    except StudyInterrupted as stop:
+        print(f"bioswim: {stop}", file=sys.stderr)
+        return stop.exit_code
+    except KeyboardInterrupt as stop:  # a command without a sweep (list, report, fit, render): no traceback
+        print("bioswim: interrupted", file=sys.stderr)
+        return 143 if isinstance(stop, Terminated) else 130
 
 
 def run_parser() -> argparse.ArgumentParser:

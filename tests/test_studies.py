@@ -284,6 +284,16 @@ def test_list_names_every_study_with_its_paper_and_figure(capsys):
         assert spec.paper in line and spec.figure in line and spec.description in line
 
 
+def test_list_with_a_pattern_shows_the_matching_studies_only(capsys):
+    assert run_cli("list", "BEAVER") == 0
+    names = [line.split()[0] for line in capsys.readouterr().out.splitlines()]
+    assert names == ["beaver_ablation", "beaver_pitch"]
+    assert run_cli("list", "001_13bf") == 0  # a paper's file
+    assert all(line.split()[1].startswith("001_") for line in capsys.readouterr().out.splitlines())
+    assert run_cli("list", "no-such-study") == 2
+    assert "no study matches 'no-such-study'" in capsys.readouterr().err
+
+
 def test_a_study_whose_every_run_fails_still_writes_its_report(tmp_path, monkeypatch):
     (tmp_path / "broken_algo.py").write_text(
         "from bioswim.algos.sb3 import SB3Learner\n"

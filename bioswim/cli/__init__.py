@@ -13,7 +13,7 @@ from bioswim.errors import ConfigError, StudyInterrupted, Terminated
 from bioswim.interrupts import orderly_signals
 
 USAGE = """\
-bioswim list                               the studies, with their paper and figure
+bioswim list [PATTERN]                     the studies (those matching PATTERN), with their paper and figure
 bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
 bioswim reproduce [STUDY ...] [profile=P]  run every study (or those named), write outputs/REPRODUCTION.md
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
@@ -30,6 +30,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     commands = parser.add_subparsers(dest="command", required=True)
     listing = commands.add_parser("list", help="list the studies")
     listing.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
+    listing.add_argument("pattern", nargs="?", default="", help="only studies whose line holds this (any case)")
     commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
     reproduce = commands.add_parser("reproduce", help="run every study (or those named) and write REPRODUCTION.md")
     reproduce.add_argument("studies", nargs="*", help="study names (default: all) and optionally profile=NAME")
@@ -52,7 +53,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 return run_command(args.overrides, config_dirs, argv, rerun_stale=args.rerun_stale, force=args.force)
         args = parser.parse_args(argv)
         if args.command == "list":
-            return list_command(args.config_dir)
+            return list_command(args.config_dir, args.pattern)
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
         if args.command == "fit":
@@ -85,17 +86,22 @@ def run_parser() -> argparse.ArgumentParser:
     return run
 
 
-def list_command(config_dirs: list[Path]) -> int:
-    """Print every study: name, paper file, figure, description, its profiles and the full profile's runtime."""
+def list_command(config_dirs: list[Path], pattern: str = "") -> int:
+    """Print each study (those whose line holds `pattern`): name, paper, figure, description, profiles, runtime."""
     from bioswim.sweep.study_spec import list_studies, load_study
 
     specs = [load_study(path) for path in list_studies(config_dirs).values()]
     width = max((len(s.name) for s in specs), default=0)
+    shown = 0
     for spec in specs:
         profiles = ", ".join(["full", *spec.profiles])
         runtime = f"; full profile on the reference machine: {spec.runtime}" if spec.runtime else ""
         line = f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}"
-        print(f"{line}  [profiles: {profiles}{runtime}]")
+        if pattern.lower() in line.lower():
+            print(f"{line}  [profiles: {profiles}{runtime}]")
+            shown += 1
+    if not shown:
+        raise ConfigError(f"no study matches {pattern!r}; `bioswim list` shows them all")
     return 0
 
 

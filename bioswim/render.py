@@ -64,8 +64,14 @@ def mujoco_drawer(robot, height: int, width: int):
     return draw, renderer.close
 
 
-def render_run(run_dir: Path, out: Path, height: int = 160, width: int = 480, fps: float = 25.0) -> int:
-    """Write a GIF (or MP4, by the file's suffix) of the run's evaluation episode; return the frame count."""
+def render_run(
+    run_dir: Path, out: Path, height: int = 160, width: int = 480, fps: float = 25.0
+) -> tuple[int, float, float]:
+    """Write a GIF (or MP4, by the file's suffix) of the run's evaluation episode.
+
+    Frames are grabbed at control steps, so `fps` is met as nearly as whole steps allow: returns the frame
+    count, the frame rate written and the task's control step (s).
+    """
     if not (run_dir / CONFIG).is_file():
         raise ConfigError(f"{run_dir}: not a run folder (no {CONFIG}); give a folder under <study>/runs/")
     cfg = OmegaConf.load(run_dir / CONFIG)
@@ -86,4 +92,4 @@ def render_run(run_dir: Path, out: Path, height: int = 160, width: int = 480, fp
         iio.imwrite(out, np.stack(grabber.frames), fps=1.0 / frame_s)
     else:
         iio.imwrite(out, np.stack(grabber.frames), duration=1000.0 * frame_s, loop=0)
-    return len(grabber.frames)
+    return len(grabber.frames), 1.0 / frame_s, task.control_dt_s

@@ -42,3 +42,14 @@ def test_render_of_the_ubot_learned_gait(tmp_path):
     frames = iio.imread(out)
     assert len(frames) == 2.0 * 20  # 2 s at 20 Hz control, every step
     assert frames.std() > 5
+
+
+def test_render_says_when_the_control_step_caps_the_frame_rate(tmp_path, capsys):
+    folder = tmp_path / "beaver"
+    assert main(["run", "study=beaver_pitch", "profile=smoke", "seed=0", "task=pitch_hold_alternate",
+                 f"hydra.sweep.dir={folder}"]) == 0  # fmt: skip
+    run = next((folder / "runs").iterdir())
+    capsys.readouterr()
+    assert main(["render", str(run), "--out", str(tmp_path / "beaver.gif"), "--fps", "25"]) == 0
+    said = capsys.readouterr().out
+    assert "frames at 4 fps" in said and "0.25-s control step" in said and "--fps 25 cannot be met" in said

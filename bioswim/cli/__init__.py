@@ -154,8 +154,9 @@ def render_command(run_dir: Path, out: Path | None, fps: float) -> int:
         raise ConfigError(f"--out {out}: give a .gif or .mp4 file")
     if fps <= 0:
         raise ConfigError(f"--fps {fps:g}: must be positive")
-    frames = render_run(run_dir, out, fps=fps)
-    print(f"{out}: {frames} frames")
+    frames, written, control_dt_s = render_run(run_dir, out, fps=fps)
+    capped = f" (one frame per {control_dt_s:g}-s control step at most: --fps {fps:g} cannot be met)"
+    print(f"{out}: {frames} frames at {written:.3g} fps{capped if written < 0.99 * fps else ''}")
     return 0
 
 

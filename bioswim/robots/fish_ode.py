@@ -111,6 +111,7 @@ class FishODE:
             hold=hold,
             ramp=ramp,
         )
+        self._single = BatchIntegrator(self.coefficients, 1) if integrator != "exact" else None  # its scalar path
         self.reset()
 
     def reset(self, rng: np.random.Generator | None = None) -> None:
@@ -167,8 +168,8 @@ class FishODE:
             raise Diverged(f"forward speed {speed!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
 
     def _step_scheme(self, command: float, nstep: int) -> None:
-        """The scalar step by one of the step-by-step schemes: the batched path, for one fish."""
-        fish = BatchIntegrator(self.coefficients, 1)
+        """The scalar step by one of the step-by-step schemes: the batched path, for one fish (kept)."""
+        fish = self._single
         for name, value in zip(self.STATE, (self._servo, self._fin, self._fin_rate, self._position, self._speed,
                                             self._thrust), strict=True):  # fmt: skip
             getattr(fish, name)[0] = value

@@ -111,14 +111,24 @@ def describe_validation_error(section: str, target: str, exc: ValidationError) -
     return f"{key}={error['input']!r}: {message}"
 
 
-def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
-    """Validate a composed run config: each component, the seed, and the checks across components."""
+def resolved_config(cfg: DictConfig) -> dict[str, Any]:
+    """A composed run config as plain containers, every `${...}` resolved (what a run's config hash is of)."""
     try:
         container = OmegaConf.to_container(cfg, resolve=True)
     except OmegaConfBaseException as exc:
         key = getattr(exc, "full_key", None) or "config"
         raise ConfigError(f"{key}: {str(exc).splitlines()[0]}") from None
     assert isinstance(container, dict)
+    return container
+
+
+def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
+    """Validate a composed run config: each component, the seed, and the checks across components."""
+    return validate_resolved(resolved_config(cfg))
+
+
+def validate_resolved(container: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """`validate_run_config` on a config already resolved (`resolved_config`), which it leaves as it is."""
     seed = container.get("seed")
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise ConfigError(f"seed={seed!r}: expected a non-negative integer")

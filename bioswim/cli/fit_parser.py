@@ -20,7 +20,9 @@ def add_fit_parser(commands) -> None:
             action.add_argument("--substeps", type=int, default=4, help="integration steps per sampling interval")
     beaver = actions.add_parser("beaver", help="identify the beaver's pitch dynamics from the paper's open-loop ranges")
     beaver.add_argument("--out", type=Path, required=True, help="folder for fit.json, robot.yaml, figure.png")
-    beaver.add_argument("--starts", type=int, default=4, help="least-squares starts (the configured values first)")
+    beaver.add_argument(
+        "--starts", type=int, default=4, help="least-squares starts (the priors first, then random points)"
+    )
     beaver.add_argument("--max-evals", type=int, help="model evaluations per start (default: until converged)")
     synth = actions.add_parser("synthesize", help="write traces, thrust and drag tables from known parameters")
     synth.add_argument("--out", type=Path, required=True, help="folder for traces.csv, thrust.csv, drag.csv")

@@ -59,12 +59,14 @@ class OpenLoop:
 
 
 def plain_swim(task) -> OpenLoop:
-    """The plain gait (no action loop) over the task's episode: the true pitch at each step, the mean speed."""
+    """The plain gait (no action loop) over the task's episode, recorded and measured as the task does."""
     task.reset(seed=0)
-    start = float(task.robot.position()[0])
-    pitch = [task.step(None)[4]["pitch_deg"] for _ in range(task.episode_steps)]
-    distance = float(task.robot.position()[0]) - start
-    return OpenLoop(np.array(pitch), distance / (task.episode_steps * task.control_dt_s))
+    record = task.episode_record()
+    for _ in range(task.episode_steps):
+        _, reward, _, _, info = task.step(None)
+        record.add(None, reward, info)
+    metrics, series = record.result()
+    return OpenLoop(series["pitch_deg"], metrics["mean_forward_speed"])
 
 
 def open_loop(**robot_values: float) -> dict[str, OpenLoop]:

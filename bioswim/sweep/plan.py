@@ -14,7 +14,7 @@ from hydra.errors import ConfigCompositionException, HydraException, MissingConf
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from bioswim.config import COMPONENTS, CONF_DIR, validate_run_config
+from bioswim.config import COMPONENTS, CONF_DIR, resolved_config, validate_resolved
 from bioswim.errors import ConfigError
 from bioswim.records import PLAN, STUDY_COPY, write_atomic
 from bioswim.sweep.compose import JobComposer, parse_all, parse_override
@@ -229,8 +229,9 @@ def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs
                 raise ConfigError(_missing_config_message(exc, config_dirs)) from None
             except (ConfigCompositionException, OmegaConfBaseException, HydraException) as exc:
                 raise ConfigError(_composition_message(exc, job, composer)) from None
-            validate_run_config(cfg)
-            configs.append(OmegaConf.to_container(cfg, resolve=True))
+            container = resolved_config(cfg)
+            validate_resolved(container)
+            configs.append(container)
     return configs
 
 

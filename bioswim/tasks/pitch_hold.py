@@ -158,25 +158,24 @@ class PitchHold(gym.Env):
         self._phase = int((self._phase + steps) % len(self._cycle_targets))
         return float(np.count_nonzero(self._cycle_kicking[rows]) * self.robot.timestep_s)
 
-    def _paddle_and_sense(self, action: int | None) -> tuple[float, float]:
-        """Paddle one control step under this step's disturbance; the seconds kicking and the IMU's newest pitch."""
+    def _paddle_and_sense(self, action: int | None) -> float:
+        """Paddle one control step under this step's disturbance, the IMU sampling on the way; the seconds kicking."""
         robot, rng = self.robot, self.np_random
         robot.apply_pitch_moment(self.disturbance.advance(rng))
         age = round(self.imu.age_s(robot.time_s() + self.control_dt_s) / robot.timestep_s)
         before = min(self.nstep, max(0, self.nstep - age))
         kick_s = self._advance(before, action)
-        measured = self.imu.read(robot.pitch(), rng)
+        self._measured_rad = self.imu.read(robot.pitch(), rng)
         if before < self.nstep:
             kick_s += self._advance(self.nstep - before, action)
-        return kick_s, measured
+        return kick_s
 
     def step(self, action):
         """Paddle one control step with the chosen action loop (None: the plain gait); the paper's reward."""
         loop = None if action is None else int(action)
-        kick_s, measured_rad = self._paddle_and_sense(loop)
+        kick_s = self._paddle_and_sense(loop)
         pitch_deg = float(np.degrees(self.robot.pitch()))
-        measured_deg = float(np.degrees(measured_rad))
-        self._measured_rad = measured_rad
+        measured_deg = float(np.degrees(self._measured_rad))
         error = measured_deg - self.goal_pitch_deg
         in_band = abs(error) <= self.band_deg
         self._in_band.append(in_band)

@@ -8,6 +8,7 @@ the 16-env ratio, the env's share of PPO's time and both VecEnvs' own step rates
 
 from __future__ import annotations
 
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -15,9 +16,14 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import torch
-from stable_baselines3 import PPO
+from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.policies import ContinuousCritic
+from stable_baselines3.common.preprocessing import get_action_dim
+from stable_baselines3.common.torch_layers import create_mlp
 from stable_baselines3.common.vec_env import VecEnvWrapper
+from stable_baselines3.sac.policies import SACPolicy
+from torch import nn
 
 import bioswim  # noqa: F401
 from bioswim.entries import make_algo, make_task
@@ -123,11 +129,62 @@ def main() -> None:
         steps_per_s = rate(lambda env=env: [env.step(actions) for _ in range(2000)], n_envs * 2000)
         print(f"the env alone, 16 envs, {name}: {steps_per_s:9.0f} env-steps/s")
 
-    droq_steps = 300
-    droq = DroQ("MlpPolicy", bare_env, seed=0, device="cpu", gradient_steps=20, learning_starts=100)
-    droq_rate = rate(lambda: droq.learn(droq_steps), droq_steps)
-    print(f"DroQ, 20 updates per env step:           {droq_rate:7.1f} env-steps/s ({20 * droq_rate:.0f} updates/s)")
+    droq_updates(bare_env)
+
+
+class SeparateCritics(ContinuousCritic):
+    """DroQ's critics before issue 20: two SB3 MLPs (Linear → Dropout → LayerNorm → ReLU), one after the other."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        post_linear = [lambda features: nn.Dropout(0.05), nn.LayerNorm]
+        inputs = kwargs["features_dim"] + get_action_dim(self.action_space)
+        self.q_networks = []
+        for index in range(self.n_critics):
+            network = nn.Sequential(
+                *create_mlp(inputs, 1, kwargs["net_arch"], nn.ReLU, post_linear_modules=post_linear)
+            )
+            self.add_module(f"qf{index}", network)
+            self.q_networks.append(network)
+
+
+class SeparateCriticsPolicy(SACPolicy):
+    """SAC's policy with those critics, the target critics training as DroQ's do; trained by SB3's SAC.train."""
+
+    def make_critic(self, features_extractor=None) -> SeparateCritics:
+        """The separate critics."""
+        return SeparateCritics(**self._update_features_extractor(self.critic_kwargs, features_extractor))
+
+    def set_training_mode(self, mode: bool) -> None:
+        """Training mode for the target critics too."""
+        super().set_training_mode(mode)
+        self.critic_target.set_training_mode(mode)
+
+
+def droq_updates(env, updates: int = 400) -> None:
+    """DroQ's updates per second against the separate critics and SB3's SAC.train, on the same filled buffer."""
+    settings = {"seed": 0, "device": "cpu", "gradient_steps": 20, "learning_starts": 100, "batch_size": 256}
+    models = {
+        "before (separate critics, SB3's SAC.train)": SAC(SeparateCriticsPolicy, env, **settings),
+        "now (stacked critics, fused Adam, bioswim's DroQ.train)": DroQ(
+            "MlpPolicy", env, policy_kwargs={"dropout_rate": 0.05}, **settings
+        ),
+    }
+    for model in models.values():
+        model.learn(110)  # 100 random steps into the buffer, then ten env steps of updates
+
+    def update_rate(model) -> float:
+        return rate(lambda: model.train(updates, 256), updates)
+
+    before, now = in_abba_order(*(lambda model=model: update_rate(model) for model in models.values()))
+    for name, rates in zip(models, (before, now), strict=True):
+        print(f"DroQ, {name}: {sum(rates) / 2:6.1f} updates/s (two runs)")
+    print(f"  ratio {sum(now) / sum(before):.2f} (target ≥ 2)")
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["droq"]:
+        torch.set_num_threads(1)
+        droq_updates(gym.make("bioswim/FishSpeed-v0", **TASK))
+    else:
+        main()

@@ -1,14 +1,20 @@
-"""DroQ's critics on hand-made batches: dropout and layer norm where DroQ puts them, active while training."""
+"""DroQ's critics on hand-made batches: the stacked critics against separate ones, SB3's SAC update for update."""
+
+import copy
 
 import numpy as np
 import pytest
 import torch
+from stable_baselines3 import SAC
+from stable_baselines3.common.logger import configure
+from stable_baselines3.common.torch_layers import create_mlp
 from torch import nn
 
 import bioswim  # noqa: F401
 from bioswim.entries import make_algo, make_task
 from bioswim.evaluate.episodes import run_episode
-from bioswim.learn.droq import DroQ, FeatureDropout
+from bioswim.learn.critic_ensemble import CriticEnsemble, dropout_mask
+from bioswim.learn.droq import DroQ
 from bioswim.tasks.swim_speed import SwimSpeed
 
 
@@ -28,12 +34,57 @@ def batch(model: DroQ, n: int = 64) -> tuple[torch.Tensor, torch.Tensor]:
     return torch.randn(n, 4, generator=generator), torch.rand(n, 1, generator=generator) * 2 - 1
 
 
-def test_each_hidden_layer_is_linear_dropout_layernorm_activation():
-    q_net = droq().critic.q_networks[0]
-    kinds = [type(m) for m in q_net]
-    assert kinds == [nn.Linear, FeatureDropout, nn.LayerNorm, nn.ReLU] * 2 + [nn.Linear]
-    assert all(m.p == 0.05 for m in q_net if isinstance(m, FeatureDropout))
-    assert [m.normalized_shape for m in q_net if isinstance(m, nn.LayerNorm)] == [(32,), (32,)]
+def separate_critics(sizes, n=2, dropout_rate=0.05, layer_norm=True) -> list[nn.Sequential]:
+    """Separate critics in SB3's `create_mlp` layout, as DroQ's critics were before they were stacked."""
+    post_linear = [lambda features: nn.Dropout(dropout_rate)] if dropout_rate > 0 else []
+    post_linear += [nn.LayerNorm] if layer_norm else []
+    torch.manual_seed(1)
+    return [
+        nn.Sequential(*create_mlp(sizes[0], 1, list(sizes[1:]), nn.ReLU, post_linear_modules=post_linear))
+        for _ in range(n)
+    ]
+
+
+def state_of(networks: list[nn.Sequential]) -> dict[str, torch.Tensor]:
+    return {f"qf{i}.{name}": value for i, net in enumerate(networks) for name, value in net.state_dict().items()}
+
+
+@pytest.mark.parametrize("layer_norm", [True, False])
+@pytest.mark.parametrize("sizes", [(5, 32, 32), (5, 16), (7, 8, 12, 4)])
+def test_the_stacked_critics_compute_what_separate_ones_do_values_and_gradients(sizes, layer_norm):
+    networks = separate_critics(sizes, layer_norm=layer_norm)
+    ensemble = CriticEnsemble(2, sizes, dropout_rate=0.05, layer_norm=layer_norm)
+    ensemble.load_state_dict(ensemble.stacked_state(state_of(networks)))
+    for module in [ensemble, *networks]:
+        module.eval()  # dropout off: the two must then agree exactly
+    inputs = torch.randn(64, sizes[0], generator=torch.Generator().manual_seed(0), requires_grad=True)
+    stacked = ensemble(inputs)
+    separate = torch.stack([net(inputs) for net in networks])
+    torch.testing.assert_close(stacked, separate)
+    (gradient_stacked,) = torch.autograd.grad(stacked.square().sum(), inputs)
+    (gradient_separate,) = torch.autograd.grad(separate.square().sum(), inputs)
+    torch.testing.assert_close(gradient_stacked, gradient_separate)
+
+
+def test_each_critic_is_initialized_as_torch_initializes_a_linear_layer():
+    ensemble = CriticEnsemble(2, (5, 256, 256), dropout_rate=0.0, layer_norm=True)
+    for weight, fan_in in [(ensemble.input_weight, 5), (ensemble.hidden_weights[0], 256)]:
+        bound = 1 / np.sqrt(fan_in)
+        assert weight.abs().max() <= bound
+        assert abs(weight.std().item() - bound / np.sqrt(3)) < 0.05 * bound  # uniform in ±bound
+    assert not torch.equal(ensemble.hidden_weights[0][0], ensemble.hidden_weights[0][1])  # two draws, not copies
+
+
+def test_dropout_masks_drop_the_rate_independently_in_each_critic():
+    drop_levels = round(0.05 * 2**16)
+    keep = dropout_mask(torch.Size((2, 512, 256)), drop_levels)
+    dropped = 1 - keep.float().mean().item()
+    n = keep.numel()
+    assert abs(dropped - drop_levels / 2**16) < 5 * np.sqrt(0.05 * 0.95 / n)
+    both = (~keep[0] & ~keep[1]).float().mean().item()
+    assert abs(both - 0.05**2) < 5 * np.sqrt(0.05**2 / keep[0].numel())  # independent between the critics
+    assert not torch.equal(keep, dropout_mask(torch.Size((2, 512, 256)), drop_levels))
+    assert CriticEnsemble(2, (5, 8), dropout_rate=0.05, layer_norm=True).dropout_rate == drop_levels / 2**16
 
 
 def test_dropout_is_active_in_training_and_off_in_evaluation():
@@ -44,6 +95,54 @@ def test_dropout_is_active_in_training_and_off_in_evaluation():
     assert not torch.allclose(first, second)
     model.policy.set_training_mode(False)
     torch.testing.assert_close(model.critic(obs, actions)[0], model.critic(obs, actions)[0])
+
+
+def test_a_model_saved_with_separate_critics_loads_into_the_stacked_ones():
+    model = droq()
+    networks = separate_critics((5, 32, 32))
+    model.critic.load_state_dict(state_of(networks))
+    model.policy.set_training_mode(False)
+    for net in networks:
+        net.eval()
+    obs, actions = batch(model)
+    expected = tuple(net(torch.cat([obs, actions], dim=1)) for net in networks)
+    torch.testing.assert_close(model.critic(obs, actions), expected)
+
+
+def test_an_update_is_sb3_sac_s_update_loss_for_loss():
+    """Without dropout and layer norm, DroQ's update is SAC's, though it draws its minibatches in one go.
+
+    From the same weights and minibatches: the same losses, and the same weights after three updates.
+    """
+    kwargs = {"seed": 0, "device": "cpu", "learning_starts": 0, "batch_size": 32, "gradient_steps": 3}
+    sac = SAC("MlpPolicy", fish_task(), policy_kwargs={"net_arch": [32, 32]}, **kwargs)
+    ours = DroQ(
+        "MlpPolicy",
+        fish_task(),
+        policy_kwargs={"net_arch": [32, 32], "dropout_rate": 0.0, "layer_norm": False, "optimizer_kwargs": {}},
+        **kwargs,
+    )
+    sac.learn(total_timesteps=50)  # fills the buffer (and updates SAC's weights)
+    ours.replay_buffer = copy.deepcopy(sac.replay_buffer)
+    ours.actor.load_state_dict(sac.actor.state_dict())
+    ours.log_ent_coef.data.copy_(sac.log_ent_coef.data)
+    for source, target in [(sac.critic, ours.critic), (sac.critic_target, ours.critic_target)]:
+        target.load_state_dict(source.state_dict())  # SB3's separate critics, stacked on loading
+    for model in (sac, ours):
+        for optimizer in (model.actor.optimizer, model.critic.optimizer, model.ent_coef_optimizer):
+            optimizer.state.clear()
+    values = {}
+    for name, model in [("sac", sac), ("ours", ours)]:
+        model.set_logger(configure(None, []))
+        np.random.seed(7)
+        torch.manual_seed(7)
+        model.train(gradient_steps=3, batch_size=32)
+        values[name] = {key: model.logger.name_to_value[f"train/{key}"] for key in ("actor_loss", "critic_loss")}
+    assert values["ours"] == pytest.approx(values["sac"], rel=1e-5)
+    probe = batch(ours)
+    torch.testing.assert_close(ours.critic(*probe), sac.critic(*probe), rtol=1e-5, atol=1e-6)
+    torch.testing.assert_close(ours.critic_target(*probe), sac.critic_target(*probe), rtol=1e-5, atol=1e-6)
+    torch.testing.assert_close(ours.actor(probe[0], deterministic=True), sac.actor(probe[0], deterministic=True))
 
 
 def test_target_critics_use_dropout_while_training_as_droq_does():

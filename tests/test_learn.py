@@ -108,6 +108,17 @@ def test_ppo_learns_to_swim_faster_than_a_random_policy_and_reloads(tmp_path):
     assert any((tmp_path / "tensorboard").rglob("events.out.tfevents.*"))
 
 
+@pytest.mark.parametrize("name", ["sac", "droq", "crossq"])
+def test_each_off_policy_algo_trains_evaluates_and_reloads_its_best_policy(tmp_path, name):
+    task = fish_task(episode_s=0.4, transient_s=0.2)  # 20-step episodes
+    learner = make_algo(name, total_steps=60, eval_every_steps=30, hyperparameters={"learning_starts": 20})
+    metrics, _ = learner.execute(task, seed=0, run_dir=tmp_path)
+    assert np.isfinite(metrics["episode_return"])
+    model = load_model(tmp_path, algorithm=learner.algorithm, best=False)
+    assert model.num_timesteps == 60 and model._n_updates > 0
+    assert type(model).__name__ == {"sac": "SAC", "droq": "DroQ", "crossq": "CrossQ"}[name]
+
+
 def test_train_freq_from_yaml_counts_episodes():
     from stable_baselines3.common.type_aliases import TrainFrequencyUnit
 

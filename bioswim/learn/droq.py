@@ -1,56 +1,89 @@
 """DroQ (Hiraoka et al., 2022): SAC whose critics have dropout and layer norm, updated many times per env step.
 
 Written in SB3's style, so that `DroQ("MlpPolicy", env, gradient_steps=20)` works outside bioswim too: the
-algorithm is SB3's SAC; only the critic differs. Each hidden layer of each critic is
-Linear → Dropout → LayerNorm → activation. As in DroQ's reference implementation, the target critics use
-dropout too while training (SB3 keeps its SAC target critics in evaluation mode).
+algorithm is SB3's SAC, update for update. Each hidden layer of each critic is Linear → Dropout → LayerNorm →
+activation; the twin critics are one module (bioswim/learn/critic_ensemble.py). As in DroQ's reference
+implementation, the target critics use dropout too while training (SB3 keeps its SAC target critics in
+evaluation mode). Models saved with separate critics (`qf0`, `qf1`) load into the stacked ones.
 """
 
 from __future__ import annotations
 
-import functools
 from typing import Any, ClassVar
 
+import numpy as np
+import torch
 from stable_baselines3 import SAC
-from stable_baselines3.common.policies import BasePolicy, ContinuousCritic
+from stable_baselines3.common.policies import BaseModel, BasePolicy
 from stable_baselines3.common.preprocessing import get_action_dim
-from stable_baselines3.common.torch_layers import BaseFeaturesExtractor, create_mlp
+from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+from stable_baselines3.common.type_aliases import ReplayBufferSamples
+from stable_baselines3.common.utils import polyak_update
 from stable_baselines3.sac.policies import SACPolicy
 from torch import nn
+from torch.nn import functional
+
+from bioswim.learn.critic_ensemble import CriticEnsemble
 
 
-class FeatureDropout(nn.Dropout):
-    """Dropout built from a layer's feature count, as SB3's `create_mlp` builds its post-linear modules."""
+class DroQCritic(BaseModel):
+    """SB3's twin critic (the same interface as `ContinuousCritic`), its critics one `CriticEnsemble`."""
 
-    def __init__(self, features: int, p: float) -> None:
-        del features
-        super().__init__(p)
+    def __init__(
+        self,
+        observation_space,
+        action_space,
+        net_arch: list[int],
+        features_extractor: BaseFeaturesExtractor,
+        features_dim: int,
+        activation_fn: type[nn.Module] = nn.ReLU,
+        normalize_images: bool = True,
+        n_critics: int = 2,
+        share_features_extractor: bool = True,
+        dropout_rate: float = 0.01,
+        layer_norm: bool = True,
+    ) -> None:
+        super().__init__(
+            observation_space, action_space, features_extractor=features_extractor, normalize_images=normalize_images
+        )
+        self.share_features_extractor = share_features_extractor
+        self.n_critics = n_critics
+        sizes = [features_dim + get_action_dim(action_space), *net_arch]
+        self.q_values = CriticEnsemble(n_critics, sizes, dropout_rate, layer_norm, activation_fn)
+        self.register_load_state_dict_pre_hook(self._stack_separate_critics)
 
+    def forward(self, obs: torch.Tensor, actions: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """Each critic's Q(s, a), as SB3's critics give them: a tuple of (batch, 1) tensors."""
+        with torch.set_grad_enabled(not self.share_features_extractor):
+            features = self.extract_features(obs, self.features_extractor)
+        return tuple(self.q_values(torch.cat([features, actions], dim=1)).unbind(0))
 
-class DroQCritic(ContinuousCritic):
-    """SB3's twin critic with dropout and layer norm after every hidden linear layer."""
+    def q1_forward(self, obs: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """The first critic's Q(s, a) (TD3's policy loss uses only that one)."""
+        return self(obs, actions)[0]
 
-    def __init__(self, *args: Any, dropout_rate: float = 0.01, layer_norm: bool = True, **kwargs: Any) -> None:
-        super().__init__(*args, **kwargs)
-        post_linear: list[Any] = [functools.partial(FeatureDropout, p=dropout_rate)] if dropout_rate > 0 else []
-        if layer_norm:
-            post_linear.append(nn.LayerNorm)
-        inputs = kwargs["features_dim"] + get_action_dim(self.action_space)
-        activation = kwargs.get("activation_fn", nn.ReLU)
-        self.q_networks = []
-        for idx in range(self.n_critics):
-            layers = create_mlp(inputs, 1, kwargs["net_arch"], activation, post_linear_modules=post_linear)
-            q_net = nn.Sequential(*layers)
-            self.add_module(f"qf{idx}", q_net)  # replaces SB3's plain critic of the same name
-            self.q_networks.append(q_net)
+    def _stack_separate_critics(self, module, state_dict, prefix, *args) -> None:
+        del module, args
+        if f"{prefix}qf0.0.weight" not in state_dict:
+            return
+        stacked = self.q_values.stacked_state(state_dict, prefix)
+        separate = tuple(f"{prefix}qf{index}." for index in range(self.n_critics))
+        for key in [key for key in state_dict if key.startswith(separate)]:
+            del state_dict[key]
+        state_dict.update({f"{prefix}q_values.{name}": value for name, value in stacked.items()})
 
 
 class DroQPolicy(SACPolicy):
-    """SAC's policy with DroQ's critics; `dropout_rate` and `layer_norm` come through `policy_kwargs`."""
+    """SAC's policy with DroQ's critics; `dropout_rate` and `layer_norm` come through `policy_kwargs`.
+
+    Adam runs fused (one kernel per optimizer step) unless `optimizer_class` or `optimizer_kwargs` say otherwise.
+    """
 
     def __init__(self, *args: Any, dropout_rate: float = 0.01, layer_norm: bool = True, **kwargs: Any) -> None:
         self.dropout_rate = dropout_rate
         self.layer_norm = layer_norm
+        if kwargs.get("optimizer_class", torch.optim.Adam) is torch.optim.Adam and not kwargs.get("optimizer_kwargs"):
+            kwargs["optimizer_kwargs"] = {"fused": True}
         super().__init__(*args, **kwargs)
 
     def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> DroQCritic:
@@ -74,6 +107,8 @@ class DroQ(SAC):
 
     Or collect whole episodes and update after each, keeping the ratio: `train_freq=(1, "episode"),
     gradient_steps=-1, updates_per_env_step=20` (with `use_sde=True`, one exploration draw per episode).
+    Each update is SAC's (SB3's `SAC.train`), with two savings that leave it unchanged: the minibatches of
+    one call are drawn in one go, and the actor's loss does not compute gradients for the critics' weights.
     """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": DroQPolicy}
@@ -86,4 +121,60 @@ class DroQ(SAC):
         """SAC's updates; with `gradient_steps=-1` (one per env step collected), `updates_per_env_step` per step."""
         if self.gradient_steps < 0:
             gradient_steps *= self.updates_per_env_step
-        super().train(gradient_steps, batch_size)
+        self.policy.set_training_mode(True)
+        optimizers = [self.actor.optimizer, self.critic.optimizer]
+        if self.ent_coef_optimizer is not None:
+            optimizers.append(self.ent_coef_optimizer)
+        self._update_learning_rate(optimizers)
+        drawn = self.replay_buffer.sample(gradient_steps * batch_size, env=self._vec_normalize_env)
+        losses = []
+        for step in range(gradient_steps):
+            rows = slice(step * batch_size, (step + 1) * batch_size)
+            losses.append(self._update(ReplayBufferSamples(*(None if x is None else x[rows] for x in drawn))))
+            if step % self.target_update_interval == 0:
+                polyak_update(self.critic.parameters(), self.critic_target.parameters(), self.tau)
+                polyak_update(self.batch_norm_stats, self.batch_norm_stats_target, 1.0)
+        self._n_updates += gradient_steps
+        means = torch.stack(losses).mean(dim=0).tolist() if losses else [np.nan] * 4
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        for name, value in zip(("ent_coef", "actor_loss", "critic_loss", "ent_coef_loss"), means, strict=True):
+            if name != "ent_coef_loss" or self.ent_coef_optimizer is not None:
+                self.logger.record(f"train/{name}", value)
+
+    def _update(self, data: ReplayBufferSamples) -> torch.Tensor:
+        """One SAC update on one minibatch; its entropy coefficient, actor, critic and coefficient losses."""
+        discounts = data.discounts if data.discounts is not None else self.gamma
+        if self.use_sde:
+            self.actor.reset_noise()
+        actions_pi, log_prob = self.actor.action_log_prob(data.observations)
+        log_prob = log_prob.reshape(-1, 1)
+        ent_coef, ent_coef_loss = self._update_entropy_coefficient(log_prob)
+        with torch.no_grad():
+            next_actions, next_log_prob = self.actor.action_log_prob(data.next_observations)
+            next_q = torch.min(torch.cat(self.critic_target(data.next_observations, next_actions), dim=1), dim=1)[0]
+            next_q = next_q.reshape(-1, 1) - ent_coef * next_log_prob.reshape(-1, 1)
+            target_q = data.rewards + (1 - data.dones) * discounts * next_q
+        current_q = self.critic(data.observations, data.actions)
+        critic_loss = 0.5 * sum(functional.mse_loss(q, target_q) for q in current_q)
+        self.critic.optimizer.zero_grad()
+        critic_loss.backward()
+        self.critic.optimizer.step()
+        self.critic.q_values.requires_grad_(False)  # the actor's loss needs the critics' input gradients only
+        q_pi = torch.cat(self.critic(data.observations, actions_pi), dim=1)
+        self.critic.q_values.requires_grad_(True)
+        actor_loss = (ent_coef * log_prob - torch.min(q_pi, dim=1, keepdim=True)[0]).mean()
+        self.actor.optimizer.zero_grad()
+        actor_loss.backward()
+        self.actor.optimizer.step()
+        return torch.stack([ent_coef.reshape(()), actor_loss.detach(), critic_loss.detach(), ent_coef_loss])
+
+    def _update_entropy_coefficient(self, log_prob: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The entropy coefficient of this update and, when it is learned, its loss after one Adam step on it."""
+        if self.ent_coef_optimizer is None or self.log_ent_coef is None:
+            return self.ent_coef_tensor, torch.tensor(np.nan)
+        ent_coef = torch.exp(self.log_ent_coef.detach())
+        ent_coef_loss = -(self.log_ent_coef * (log_prob + self.target_entropy).detach()).mean()
+        self.ent_coef_optimizer.zero_grad()
+        ent_coef_loss.backward()
+        self.ent_coef_optimizer.step()
+        return ent_coef, ent_coef_loss.detach()

@@ -27,6 +27,7 @@ from bioswim.algos.base import Algo, PolicyAlgo
 from bioswim.config import build_component, import_target, validate_run_config
 from bioswim.errors import ConfigError
 from bioswim.interrupts import interruptible
+from bioswim.learn import checkpoint
 from bioswim.provenance import code_version
 from bioswim.records import (
     COMMAND,
@@ -74,19 +75,26 @@ def run_command(run_dir: Path) -> str:
     return " ".join(words)
 
 
-def start_afresh(run_dir: Path) -> None:
+def start_afresh(run_dir: Path, config_text: str) -> int | None:
     """Empty a run folder before its run starts (again): nothing of an earlier attempt stays beside the new one.
 
     Only a folder under a study's `runs/` is emptied; elsewhere (a custom hydra.sweep.subdir) just the result.
+    A learner's checkpoint of a run of this very config stays, for the run to resume from: its env steps.
     """
     if run_dir.parent.name != "runs":
         (run_dir / RESULT).unlink(missing_ok=True)
-        return
+        return None
+    resumed_at = checkpoint.env_steps(run_dir) if checkpoint.matches(run_dir, config_text) else None
+    if resumed_at is not None:
+        print(f"bioswim: {run_dir.name} resumes from its checkpoint at {resumed_at} env steps", file=sys.stderr)
     for path in run_dir.iterdir():
+        if resumed_at is not None and path.name == checkpoint.FOLDER:
+            continue
         if path.is_dir() and not path.is_symlink():
             shutil.rmtree(path)
         else:
             path.unlink()
+    return resumed_at
 
 
 def execute_run(cfg: DictConfig) -> str:
@@ -102,8 +110,11 @@ def execute_run(cfg: DictConfig) -> str:
     record: dict[str, Any] = {"seed": cfg.seed, "config_hash": digest, "params": {}, **code_version()}
     started = time.perf_counter()
     try:
-        start_afresh(run_dir)
-        write_atomic(run_dir / CONFIG, OmegaConf.to_yaml(cfg, resolve=True))
+        config_text = OmegaConf.to_yaml(cfg, resolve=True)
+        resumed_at = start_afresh(run_dir, config_text)
+        if resumed_at is not None:
+            record["resumed_at_env_steps"] = resumed_at
+        write_atomic(run_dir / CONFIG, config_text)
         write_atomic(run_dir / COMMAND, run_command(run_dir) + "\n")
         record["params"] = job_params(cfg)
         with interruptible():  # Ctrl-C or SIGTERM stops the run here: it leaves no record

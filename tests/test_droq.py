@@ -116,12 +116,8 @@ def test_an_update_is_sb3_sac_s_update_loss_for_loss():
     """
     kwargs = {"seed": 0, "device": "cpu", "learning_starts": 0, "batch_size": 32, "gradient_steps": 3}
     sac = SAC("MlpPolicy", fish_task(), policy_kwargs={"net_arch": [32, 32]}, **kwargs)
-    ours = DroQ(
-        "MlpPolicy",
-        fish_task(),
-        policy_kwargs={"net_arch": [32, 32], "dropout_rate": 0.0, "layer_norm": False, "optimizer_kwargs": {}},
-        **kwargs,
-    )
+    plain = {"net_arch": [32, 32], "dropout_rate": 0.0, "layer_norm": False}
+    ours = DroQ("MlpPolicy", fish_task(), policy_kwargs=plain, **kwargs)  # its Adam fused, SAC's not
     sac.learn(total_timesteps=50)  # fills the buffer (and updates SAC's weights)
     ours.replay_buffer = copy.deepcopy(sac.replay_buffer)
     ours.actor.load_state_dict(sac.actor.state_dict())

@@ -15,10 +15,12 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from bioswim.config import import_target
 from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import run_episode
-from bioswim.learn.callbacks import PeriodicEvaluation, TrainingRecord
+from bioswim.learn.callbacks import CheckpointEvery, PeriodicEvaluation, TrainingRecord
+from bioswim.learn.checkpoint import Checkpoint
 from bioswim.learn.vec_env import BatchedVecEnv
 
 PositiveInt = Annotated[int, Field(gt=0)]
+NonNegativeInt = Annotated[int, Field(ge=0)]
 NORMALIZER = "vecnormalize.pkl"  # SB3's VecNormalize statistics of a run trained with normalization
 # arguments of an SB3 algorithm that the learner sets itself, not from `hyperparameters`
 SET_BY_BIOSWIM = {"policy", "env", "seed", "device", "policy_kwargs", "tensorboard_log", "verbose", "_init_setup_model"}
@@ -42,6 +44,7 @@ class SB3Learner:
         normalize_observations: bool,
         normalize_rewards: bool,
         device: str,
+        checkpoint_every_steps: NonNegativeInt | None,
     ) -> None:
         self.algorithm = algorithm
         self.policy = policy
@@ -57,6 +60,7 @@ class SB3Learner:
         self.normalize_observations = normalize_observations
         self.normalize_rewards = normalize_rewards
         self.device = device
+        self.checkpoint_every_steps = total_steps // 20 if checkpoint_every_steps is None else checkpoint_every_steps
         self._loaded: dict[Path, tuple] = {}  # run folder → its best model and normalizer, read once
 
     @classmethod
@@ -134,8 +138,15 @@ class SB3Learner:
             curve_metrics=getattr(task, "CURVE_METRICS", ()),
         )
         record = TrainingRecord(getattr(task, "TRAINING_READOUTS", ()))
-        model.learn(total_timesteps=self.total_steps, callback=[evaluation, record], progress_bar=self.progress_bar)
+        callbacks = [evaluation, record, *self._checkpointing(model, run_dir, evaluation, record)]
+        model.learn(
+            total_timesteps=self.total_steps - model.num_timesteps,
+            callback=callbacks,
+            progress_bar=self.progress_bar,
+            reset_num_timesteps=model.num_timesteps == 0,
+        )
         model.save(run_dir / "model.zip")
+        Checkpoint(run_dir).remove()  # the run's results are in its folder now
         metrics, episode = evaluation.best
         metrics = {**metrics, "final_eval_return": evaluation.curve["eval_return"][-1]}
         tables = {
@@ -147,6 +158,22 @@ class SB3Learner:
         if getattr(model, "loss_history", None):
             tables["loss"] = {"gradient_step": np.arange(1, len(model.loss_history) + 1), "loss": model.loss_history}
         return metrics, tables
+
+    def _checkpointing(self, model, run_dir: Path, evaluation, record) -> list[CheckpointEvery]:
+        """Resume the model and the records from the run folder's checkpoint if there is one; the saving callback."""
+        checkpoint = Checkpoint(run_dir)
+        if checkpoint.exists():
+            records = checkpoint.restore(model)
+            evaluation.load_state(records["evaluation"])
+            record.load_state(records["record"])
+        if not self.checkpoint_every_steps:
+            return []
+
+        def save() -> None:
+            records = {"evaluation": evaluation.state(), "record": record.state()}
+            checkpoint.save(model, records, run_files=("best_model.zip", NORMALIZER))
+
+        return [CheckpointEvery(self.checkpoint_every_steps, save, first_at=model.num_timesteps)]
 
     def load_policy(self, task, run_dir: Path):
         """The run's best saved model (with its observation normalization) as a deterministic policy of the task.

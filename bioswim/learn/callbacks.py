@@ -43,6 +43,20 @@ class PeriodicEvaluation(BaseCallback):
         self._next = every_steps
         self._started = time.perf_counter()
 
+    def state(self) -> dict[str, Any]:
+        """What a resumed run needs of this evaluation: the curve, the best so far, the next step, the seconds."""
+        return {
+            "curve": self.curve,
+            "best": self.best,
+            "next": self._next,
+            "wall_s": time.perf_counter() - self._started,
+        }
+
+    def load_state(self, state: dict[str, Any]) -> None:
+        """Go on from a `state()` (its wall-clock seconds go on from where it stopped)."""
+        self.curve, self.best, self._next = state["curve"], state["best"], state["next"]
+        self._started = time.perf_counter() - state["wall_s"]
+
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next:
             self._next += self.every_steps
@@ -86,6 +100,15 @@ class TrainingRecord(BaseCallback):
         self.episodes: dict[str, list[float]] = {"episode": [], "episode_return": [], "length": []}
         self._episode, self._return, self._length = 1, 0.0, 0
 
+    def state(self) -> dict[str, Any]:
+        """What a resumed run needs of this record: its steps, its episodes and the episode under way."""
+        return {"steps": self.steps, "episodes": self.episodes, "episode": self._episode}
+
+    def load_state(self, state: dict[str, Any]) -> None:
+        """Go on from a `state()`; the episode under way when it was taken starts again (SB3 resets the envs)."""
+        self.steps, self.episodes, self._episode = state["steps"], state["episodes"], state["episode"]
+        self._return, self._length = 0.0, 0
+
     def _on_step(self) -> bool:
         info = self.locals["infos"][0]
         reward = float(self.locals["rewards"][0])
@@ -102,3 +125,29 @@ class TrainingRecord(BaseCallback):
             self.episodes["length"].append(self._length)
             self._episode, self._return, self._length = self._episode + 1, 0.0, 0
         return True
+
+
+class CheckpointEvery(BaseCallback):
+    """At the first rollout end after every `every_steps` env steps, call `save()`.
+
+    An off-policy run waits for a rollout that ends its episodes, so that a resumed run loses no transition
+    of its replay buffer; an on-policy run saves at its next rollout end (a resumed run collects that anew).
+    """
+
+    def __init__(self, every_steps: int, save: Callable[[], None], first_at: int = 0) -> None:
+        super().__init__()
+        self.every_steps = every_steps
+        self.save = save
+        self._next = first_at + every_steps
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        if self.num_timesteps < self._next:
+            return
+        off_policy = getattr(self.model, "replay_buffer", None) is not None
+        if off_policy and not np.all(self.locals.get("dones", True)):
+            return
+        self.save()
+        self._next = self.num_timesteps + self.every_steps

@@ -5,6 +5,7 @@ algorithm: ???  # the SB3 class (or one written in SB3's style) to train, by its
 policy: MlpPolicy  # the SB3 policy class by name (MlpPolicy, CnnPolicy) or dotted path
 total_steps: 100000  # env-step budget
 eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps
+checkpoint_every_steps: null  # a resumable checkpoint every this many env steps (null: 5% of total_steps; 0: none)
 n_envs: 1  # envs stepped together (the ODE fish runs them all in one numpy step)
 torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
 progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles

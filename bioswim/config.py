@@ -31,6 +31,14 @@ CONF_DIR = PACKAGE_ROOT / "conf"
 STUDIES_DIR = PACKAGE_ROOT / "studies"
 
 
+def check_config_dirs(config_dirs: list[Path]) -> list[Path]:
+    """The config folders, each an existing folder (a ConfigError, before anything is written, if not)."""
+    for folder in config_dirs:
+        if not Path(folder).is_dir():
+            raise ConfigError(f"--config-dir={folder}: no such folder (give a folder with conf groups or studies/)")
+    return list(config_dirs)
+
+
 def import_target(path: str) -> Any:
     """The object named by a dotted `_target_` path."""
     module_name, _, attribute = path.rpartition(".")

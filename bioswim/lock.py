@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import fcntl
 import os
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -23,7 +24,7 @@ def study_lock(folder: Path) -> Iterator[None]:
         raise ConfigError(f"hydra.sweep.dir={folder}: cannot create the folder: {exc.strerror}") from None
     try:
         try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            take_exclusive(handle)
         except BlockingIOError:
             handle.seek(0)
             holder = handle.read().strip() or "another process"
@@ -38,3 +39,29 @@ def study_lock(folder: Path) -> Iterator[None]:
         yield
     finally:
         handle.close()
+
+
+def take_exclusive(handle) -> None:
+    """The exclusive lock at once, or BlockingIOError; tried twice, 50 ms apart.
+
+    So a `lock_holder` probe, which holds a shared lock for an instant, does not refuse a run that starts beside it.
+    """
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        time.sleep(0.05)
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+
+
+def lock_holder(folder: Path) -> str | None:
+    """The pid of the run that holds the study folder's lock, or None when no run holds it (nothing is taken)."""
+    path = Path(folder) / LOCK
+    if not path.is_file():
+        return None
+    with open(path) as handle:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return handle.read().strip() or "unknown"
+        fcntl.flock(handle, fcntl.LOCK_UN)
+    return None

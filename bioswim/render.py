@@ -1,7 +1,7 @@
 """Watch a run: an animation of one evaluation episode of its saved policy (or its open-loop gait).
 
-A MuJoCo robot is drawn by `mujoco.Renderer` (headless with MUJOCO_GL=egl), from a camera that follows its
-root body, shadows and reflections off; the ODE fish as the simulator's top view (seed 001, Fig. 4).
+The pictures are the robot's views (bioswim/tasks/views.py): a MuJoCo robot from a camera that follows its
+root body, the ODE fish as the simulator's top view (seed 001, Fig. 4).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import run_episode
 from bioswim.records import CONFIG
 from bioswim.run import build_components
-from bioswim.tasks.fish_drawing import FishDrawing
+from bioswim.tasks.views import robot_view
 
 
 class FrameGrabber:
@@ -26,42 +26,13 @@ class FrameGrabber:
         self.robot, self.every = robot, every
         self.frames: list[np.ndarray] = []
         self._count = 0
-        self.close = lambda: None
-        if hasattr(robot, "model"):
-            self._draw, self.close = mujoco_drawer(robot, height, width)
-        else:
-            drawing = FishDrawing(height, width)
-            self._draw = lambda: drawing.draw(robot.position(), robot.fin_angle())
+        self._draw, self.close = robot_view(robot, height, width)
 
     def __call__(self) -> None:
         """Keep this step's frame when it falls on the frame period."""
         if self._count % self.every == 0:
             self.frames.append(self._draw())
         self._count += 1
-
-
-def mujoco_drawer(robot, height: int, width: int):
-    """Functions that render the robot's current MuJoCo state from a camera tracking its root body, and free it."""
-    import mujoco
-
-    model, data = robot.model, robot.data
-    renderer = mujoco.Renderer(model, height, width)
-    camera = mujoco.MjvCamera()
-    camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-    camera.trackbodyid = 1
-    camera.distance = 0.9 * model.stat.extent
-    camera.elevation = -50.0
-    camera.azimuth = 120.0
-    options = mujoco.MjvOption()
-    scene_flags = renderer.scene.flags
-    scene_flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
-    scene_flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
-
-    def draw() -> np.ndarray:
-        renderer.update_scene(data, camera=camera, scene_option=options)
-        return renderer.render().copy()
-
-    return draw, renderer.close
 
 
 def render_run(

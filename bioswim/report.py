@@ -8,6 +8,7 @@ from typing import Any
 import pandas as pd
 
 from bioswim.config import import_target
+from bioswim.papers import title as paper_title
 
 FIGURES = "figures"  # figures/ of a study folder (the report links them)
 VERDICT_WORDS = {"holds": "hold", "fails": "fail", "inconclusive": "inconclusive"}
@@ -18,7 +19,8 @@ def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None =
     """report.md: profile, what was run, claims, values, departures from the paper, tables, figures, provenance."""
     spec = outcome.spec
     lines = [f"# {spec.name}: {spec.description}", "", profile_banner(spec, plan["profile"]), ""]
-    lines += [f"Paper: `{spec.paper}`, {spec.figure}. {outcome.counts_text()}.", ""]
+    named = f"*{paper_title(spec.paper)}* (`{spec.paper}`)" if paper_title(spec.paper) else f"`{spec.paper}`"
+    lines += [f"Paper: {named}, {spec.figure}. {outcome.counts_text()}.", ""]
     lines += [f"Command: `{' '.join(plan['command'])}`"]
     if spec.deterministic:
         lines += ["", f"Deterministic: {spec.deterministic} (one run decides a claim)."]

@@ -5,22 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from bioswim.papers import title
 from bioswim.provenance import now
 from bioswim.report import claims_table, deviations_section, tally
 from bioswim.sweep.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
 
 REPRODUCTION = "REPRODUCTION.md"
 # the four papers (../shared/seeds/): file → title (the hexapod paper's text has none: its subject stands in)
-PAPER_TITLES = {
-    "000_6307eec33eeb28bd.txt": (
-        "Deep reinforcement learning-based pitch attitude control of a beaver-like underwater robot"
-    ),
-    "001_13bf22cc4fc1e7fe.txt": "Learning to maximize the swimming speed with deep Reinforcement Learning",
-    "002_c1c7387fa6a9a991.txt": "An amphibious hexapod bionic robot: PPO gaits on rugged terrain, LOS and PID in water",
-    "003_5119046a8cc17f2c.txt": (
-        "Design and Experimental Learning of Swimming Gaits for a Magnetic, Modular, Undulatory Robot"
-    ),
-}
 
 
 def figure_for(spec: StudySpec, paper_figure: str) -> str | None:
@@ -60,9 +51,9 @@ def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Pa
         rows = [r for r in results if r["spec"].paper == paper]
         names = ", ".join(f"`{r['spec'].name}`" for r in rows)
         scores = f"{tally_of(rows, 'paper')} | {tally_of(rows, 'bioswim')}"
-        lines.append(f"| `{paper}` | {PAPER_TITLES.get(paper, '')} | {names} | {scores} |")
+        lines.append(f"| `{paper}` | {title(paper)} | {names} | {scores} |")
     for paper in papers:
-        lines += ["", f"## `{paper}`: {PAPER_TITLES.get(paper, '')}"]
+        lines += ["", f"## `{paper}`: {title(paper)}"]
         rows = [r for r in results if r["spec"].paper == paper]
         for result in rows:
             lines += study_section(result, outputs)

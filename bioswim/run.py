@@ -75,11 +75,15 @@ def run_command(run_dir: Path) -> str:
     return " ".join(words)
 
 
+HYDRA_RECORD = ".hydra"  # hydra.output_subdir: Hydra writes it into the run folder before the run starts
+
+
 def start_afresh(run_dir: Path, config_text: str) -> int | None:
     """Empty a run folder before its run starts (again): nothing of an earlier attempt stays beside the new one.
 
     Only a folder under a study's `runs/` is emptied; elsewhere (a custom hydra.sweep.subdir) just the result.
-    A learner's checkpoint of a run of this very config stays, for the run to resume from: its env steps.
+    Hydra's record of this job stays, and a learner's checkpoint of a run of this very config, for the run to
+    resume from: its env steps.
     """
     if run_dir.parent.name != "runs":
         (run_dir / RESULT).unlink(missing_ok=True)
@@ -87,8 +91,9 @@ def start_afresh(run_dir: Path, config_text: str) -> int | None:
     resumed_at = checkpoint.env_steps(run_dir) if checkpoint.matches(run_dir, config_text) else None
     if resumed_at is not None:
         print(f"bioswim: {run_dir.name} resumes from its checkpoint at {resumed_at} env steps", file=sys.stderr)
+    kept = {HYDRA_RECORD} | ({checkpoint.FOLDER} if resumed_at is not None else set())
     for path in run_dir.iterdir():
-        if resumed_at is not None and path.name == checkpoint.FOLDER:
+        if path.name in kept:
             continue
         if path.is_dir() and not path.is_symlink():
             shutil.rmtree(path)

@@ -213,8 +213,8 @@ def run_commits(results: dict[str, dict[str, Any] | None]) -> dict[str, list[str
     return commits
 
 
-def aggregate(study_dir: Path) -> StudyOutcome:
-    """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder."""
+def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
+    """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder (into out_dir)."""
     if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
         raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
     try:
@@ -223,24 +223,26 @@ def aggregate(study_dir: Path) -> StudyOutcome:
     except (ValueError, KeyError, TypeError):
         raise ConfigError(f"{study_dir / PLAN}: not a bioswim sweep record") from None
     spec = load_study(study_dir / STUDY_COPY, name=name)
+    out_dir = study_dir if out_dir is None else out_dir
+    out_dir.mkdir(exist_ok=True)
     results = read_results(study_dir, plan)
     summary = collect(study_dir, results, plan.get("keys", []), spec.summary_rows, spec.columns)
-    write_atomic(study_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
+    write_atomic(out_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
-    write_atomic(study_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
+    write_atomic(out_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
     values = measure_values(spec, summary)
-    write_atomic(study_dir / VALUES, json.dumps(values, indent=1, ensure_ascii=False) + "\n")
+    write_atomic(out_dir / VALUES, json.dumps(values, indent=1, ensure_ascii=False) + "\n")
     records = StudyRecords(study_dir, summary)
     profile = plan["profile"]
     with figure_mark(None if profile == "full" else f"profile: {profile}"):
         for figure in spec.figures:
-            path = study_dir / FIGURES / figure.file
+            path = out_dir / FIGURES / figure.file
             try:
                 import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
             except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
                 placeholder_figure(path, f"not drawn: no finished run has {exc}")
     outcome = StudyOutcome(spec, summary, claims, values, profile, study_deviations(spec), run_commits(results))
-    write_atomic(study_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
+    write_atomic(out_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome
 
 

@@ -15,12 +15,12 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from bioswim.config import CONF_DIR, import_target
+from bioswim.config import CONF_DIR, check_config_dirs, import_target
 from bioswim.errors import ConfigError, StudyInterrupted, Terminated
 from bioswim.interrupts import stop_if_requested
 from bioswim.lock import study_lock
 from bioswim.provenance import PROVENANCE, now, provenance
-from bioswim.records import runs_replaced, settle_stale_runs, write_atomic
+from bioswim.records import finished_config_hash, runs_replaced, settle_stale_runs, write_atomic
 from bioswim.study import StudyOutcome, aggregate
 from bioswim.sweep.plan import SweepPlan, plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
@@ -30,13 +30,13 @@ class StudyRunner:
     """Runs studies from Hydra overrides (`study=NAME key=value ...`) into their study folders."""
 
     def __init__(self, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False) -> None:
-        self.config_dirs = list(config_dirs)
+        self.config_dirs = check_config_dirs(config_dirs)
         self.rerun_stale = rerun_stale  # run again the finished runs of another commit (else: keep, and say so)
         self.force = force  # replace finished runs whose config the overrides change (else: refuse, exit 2)
 
     def config_dirs_of(self, overrides: list[str]) -> list[Path]:
         """The runner's config folders, then those a `hydra.searchpath` override names."""
-        return self.config_dirs + searchpath_dirs(overrides)
+        return self.config_dirs + check_config_dirs(searchpath_dirs(overrides))
 
     def plan(self, overrides: list[str]) -> SweepPlan:
         """The study's sweep with every job validated; the chosen launcher warms up meanwhile."""
@@ -45,6 +45,29 @@ class StudyRunner:
         with launcher_warm_up(plan.hydra_overrides):
             plan.validate(config_dirs)
         return plan
+
+    def show(self, overrides: list[str], flags: list[str]) -> None:
+        """Print Hydra's --cfg or --info output for the sweep's first job (on stdout); nothing is written."""
+        plan = self.plan(overrides)
+        print(f"# {plan.study.name}: job 1 of {len(plan.jobs)}, {plan.run_names[0]}", file=sys.stderr)
+        launch_hydra([*plan.jobs[0], *plan.hydra_overrides, *flags], self.config_dirs_of(overrides)[:1])
+
+    def dry_run(self, overrides: list[str]) -> list[str]:
+        """What a run of these overrides would do, line by line: nothing is written."""
+        plan = self.plan(overrides)
+        replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
+        done = {name for name in plan.run_names if finished_config_hash(plan.sweep_dir / "runs" / name)}
+        lines = [f"{plan.study.name}, profile {plan.profile}: {len(plan.run_names)} runs into {plan.sweep_dir}"]
+        for name in plan.run_names:
+            state = "runs"
+            if name in replaced:
+                state = "finished with another config: refused, unless --force"
+            elif name in done:
+                state = "finished: skipped"
+            lines.append(f"  runs/{name}: {state}")
+        if plan.study.runtime and plan.profile == "full":
+            lines.append(f"the full profile takes {plan.study.runtime} on the README's reference machine")
+        return lines
 
     def run(self, overrides: list[str], command: list[str]) -> tuple[StudyOutcome, Path]:
         """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""

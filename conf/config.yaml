@@ -16,7 +16,7 @@ study: null  # the study this run belongs to (set by `bioswim run study=NAME`)
 seed: 0  # seeds Python, numpy, torch and the environment
 
 hydra:
-  output_subdir: null  # bioswim writes each run's resolved config itself, as runs/<...>/config.yaml
+  output_subdir: .hydra  # each run's .hydra/overrides.yaml, as Hydra writes it (its config: the run's config.yaml)
   job:
     chdir: false  # runs write into their own folder by path; the working directory stays the user's
     config:

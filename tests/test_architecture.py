@@ -15,6 +15,7 @@ ROOT = Path(__file__).resolve().parents[1]
 LAYERS = [
     {"errors"},
     {"provenance", "config", "lock", "interrupts"},
+    {"papers"},
     {"entries"},  # builds from conf/ what a _target_ names (imported by name, not by module)
     {"records", "deviations"},
     {"robots"},  # physics only
@@ -27,7 +28,7 @@ LAYERS = [
     {"analysis"},
     {"sweep"},
     {"run"},
-    {"render", "report"},
+    {"render", "report", "status"},
     {"study", "reproduction"},
     {"study_runner"},
     {"cli"},

@@ -23,3 +23,14 @@ def test_version_prints_the_installed_version(capsys):
 def test_run_counts_read_as_english(statuses, text):
     summary = pd.DataFrame({"run": [f"seed={i}" for i in range(len(statuses))], "status": statuses})
     assert StudyOutcome(spec=None, summary=summary, claims=[]).counts_text() == text
+
+
+def test_every_study_s_paper_has_a_short_name_and_a_title_and_list_shows_it(capsys):
+    from bioswim.papers import papers, short_name, title
+    from bioswim.sweep.study_spec import list_studies, load_study
+
+    cited = {load_study(path).paper for path in list_studies([]).values()}
+    assert cited <= set(papers())
+    assert all(short_name(paper) != paper and title(paper) for paper in cited)
+    assert main(["list", "fish_speed"]) == 0
+    assert "  fish speed  " in capsys.readouterr().out

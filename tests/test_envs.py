@@ -17,9 +17,12 @@ def rollout(env, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
     env.action_space.seed(seed)
     observations, rewards = [observation], []
     for _ in range(steps):
-        observation, reward, _, _, _ = env.step(env.action_space.sample())
+        observation, reward, terminated, truncated, _ = env.step(env.action_space.sample())
         observations.append(observation)
         rewards.append(reward)
+        if terminated or truncated:
+            observation, _ = env.reset()
+            observations.append(observation)
     return np.array(observations), np.array(rewards)
 
 
@@ -42,6 +45,34 @@ def test_env_observations_stay_in_their_space(env_id):
     env = gym.make(env_id)
     observations, _ = rollout(env, seed=0, steps=100)
     assert all(env.observation_space.contains(o) for o in observations)
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_env_renders_its_robot_as_an_rgb_array(env_id):
+    env = gym.make(env_id, render_mode="rgb_array", width=96, height=64)
+    assert env.render_mode == "rgb_array"
+    env.reset(seed=0)
+    first = env.render()
+    assert first.shape == (64, 96, 3) and first.dtype == np.uint8
+    assert first.std() > 0  # a picture, not a blank
+    space = env.action_space
+    full = space.n - 1 if isinstance(space, gym.spaces.Discrete) else space.high  # every joint to one end
+    for _ in range(50):
+        env.step(full)
+    assert not np.array_equal(env.render(), first)  # the robot moved
+    env.close()
+
+
+@pytest.mark.filterwarnings("ignore:.*render_mode='human3d'")  # Gymnasium's warning before bioswim's error
+def test_the_task_and_robot_keys_go_to_the_env_as_gym_make_kwargs():
+    env = gym.make("bioswim/FishSpeed-v0", amplitude_deg=30.0, robot={"integrator": "backward_euler"}).unwrapped
+    assert env.amplitude_rad == pytest.approx(np.radians(30.0))
+    assert env.robot.coefficients.integrator == "backward_euler"
+    rugged = gym.make("bioswim/HexapodTerrain-v0", robot_entry="hexapod_rugged_1h").unwrapped
+    flat = gym.make("bioswim/HexapodTerrain-v0").unwrapped
+    assert rugged.robot.model.hfield_data.std() > flat.robot.model.hfield_data.std()
+    with pytest.raises(ValueError, match="render_mode='human3d'"):
+        gym.make("bioswim/UBotSwim-v0", render_mode="human3d")
 
 
 def test_fish_speed_reward_is_the_speed_over_the_last_second():

@@ -1,15 +1,15 @@
 """`bioswim reproduce`: every study at a profile, then outputs/REPRODUCTION.md, paper by paper."""
 
 from bioswim.cli import main
-from bioswim.reproduction import PAPER_TITLES
+from bioswim.papers import papers
 from bioswim.sweep.study_spec import list_studies, load_study
 
 
 def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, capsys):
     assert main(["reproduce", "profile=smoke", "--outputs", str(tmp_path)]) == 0
     text = (tmp_path / "REPRODUCTION.md").read_text()
-    for paper, title in PAPER_TITLES.items():
-        assert f"## `{paper}`: {title}" in text
+    for paper, named in papers().items():
+        assert f"## `{paper}`: {named['title']}" in text
     for name, path in list_studies().items():
         assert (tmp_path / f"{name}-smoke" / "summary.csv").is_file()
         assert f"### `{name}`" in text

@@ -1,4 +1,4 @@
-"""The `bioswim` command: parse, call the StudyRunner (or the report, render and fit commands), print."""
+"""The `bioswim` command: parse, call the StudyRunner (or the status, report, render and fit commands), print."""
 
 from __future__ import annotations
 
@@ -15,11 +15,20 @@ from bioswim.interrupts import orderly_signals
 USAGE = """\
 bioswim list [PATTERN]                     the studies (those matching PATTERN), with their paper and figure
 bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
+bioswim run ... --dry-run | --cfg job      the sweep's runs and what would happen; the first job's config
 bioswim reproduce [STUDY ...] [profile=P]  run every study (or those named), write outputs/REPRODUCTION.md
+bioswim status PATH                        runs finished, failed, running and left in a study folder; time left
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
 bioswim render RUN [--out FILE.gif|.mp4]   animate an evaluation episode of a run (runs/<...> folder)
 bioswim fit fin|thrust|drag TABLE --out DIR  fit the fish model to recorded tables (fit synthesize: test data)
 bioswim fit beaver --out DIR               identify the beaver's pitch dynamics from the paper's open-loop ranges"""
+
+
+INFO = ["all", "config", "defaults", "defaults-tree", "plugins", "searchpath"]  # Hydra's --info choices
+SHELL_COMPLETION = (
+    "--shell-completion: not offered: Hydra completes an app run as `python app.py`, not a subcommand; "
+    "`bioswim run --help` names the config groups and `bioswim list` the studies"
+)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -38,6 +47,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
     reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     reproduce.add_argument("--force", action="store_true", help="replace finished runs whose config changed")
+    status = commands.add_parser("status", help="where a study folder stands: runs finished, running, left; time left")
+    status.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_droq")
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
     add_fit_parser(commands)
@@ -49,11 +60,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         if argv[:1] == ["run"]:
             args = run_parser().parse_intermixed_args(argv[1:])
             config_dirs = [args.config_dir] if args.config_dir else []
+            if args.shell_completion is not None:
+                raise ConfigError(SHELL_COMPLETION)
+            if args.cfg or args.info:
+                return show_command(args.overrides, config_dirs, hydra_flags(args))
+            if args.dry_run:
+                return dry_run_command(args.overrides, config_dirs)
             with orderly_signals():
                 return run_command(args.overrides, config_dirs, argv, rerun_stale=args.rerun_stale, force=args.force)
         args = parser.parse_args(argv)
         if args.command == "list":
             return list_command(args.config_dir, args.pattern)
+        if args.command == "status":
+            from bioswim.status import study_status
+
+            print("\n".join(study_status(args.path)))
+            return 0
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
         if args.command == "fit":
@@ -76,9 +98,21 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def run_parser() -> argparse.ArgumentParser:
-    """The arguments of `bioswim run`: Hydra overrides, in any order with the two flags."""
-    run = argparse.ArgumentParser(prog="bioswim run", description="Run a study's sweep: bioswim run study=NAME ...")
+    """The arguments of `bioswim run`: Hydra overrides, in any order with its flags (Hydra's among them)."""
+    run = argparse.ArgumentParser(
+        prog="bioswim run",
+        description="Run a study's sweep: bioswim run study=NAME ... (config groups: robot, task, algo, evaluate, "
+        "profile, hydra/launcher; `bioswim list` names the studies)",
+        allow_abbrev=False,
+    )
     run.add_argument("--config-dir", "-cd", type=Path, help="a folder with your own conf groups and studies/")
+    run.add_argument("--cfg", "-c", choices=["job", "hydra", "all"], help="print the first job's config (Hydra's)")
+    run.add_argument("--resolve", action="store_true", help="with --cfg: resolve the interpolations")
+    run.add_argument(
+        "--info", "-i", nargs="?", const="all", choices=INFO, help="print Hydra's information on the first job"
+    )
+    run.add_argument("--shell-completion", "-sc", nargs="?", const="", help=argparse.SUPPRESS)
+    run.add_argument("--dry-run", action="store_true", help="print the sweep's runs and folders; run nothing")
     run.add_argument("--multirun", "-m", action="store_true", help="accepted from Hydra habit: run always sweeps")
     run.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     run.add_argument("--force", action="store_true", help="replace finished runs whose config the overrides change")
@@ -86,17 +120,44 @@ def run_parser() -> argparse.ArgumentParser:
     return run
 
 
+def hydra_flags(args: argparse.Namespace) -> list[str]:
+    """Hydra's own flags of a `bioswim run` command line, as Hydra takes them."""
+    flags = ["--cfg", args.cfg] if args.cfg else []
+    flags += ["--resolve"] if args.resolve and args.cfg else []
+    return flags + (["--info", args.info] if args.info else [])
+
+
+def show_command(overrides: list[str], config_dirs: list[Path], flags: list[str]) -> int:
+    """Print, as Hydra does, the config (--cfg) or information (--info) of the sweep's first job; run nothing."""
+    from bioswim.study_runner import StudyRunner
+
+    StudyRunner(config_dirs).show(overrides, flags)
+    return 0
+
+
+def dry_run_command(overrides: list[str], config_dirs: list[Path]) -> int:
+    """Print what `bioswim run` would do: the study, its profile and folder, each run and whether it would run."""
+    from bioswim.study_runner import StudyRunner
+
+    for line in StudyRunner(config_dirs).dry_run(overrides):
+        print(line)
+    return 0
+
+
 def list_command(config_dirs: list[Path], pattern: str = "") -> int:
     """Print each study (those whose line holds `pattern`): name, paper, figure, description, profiles, runtime."""
+    from bioswim.config import check_config_dirs
+    from bioswim.papers import short_name
     from bioswim.sweep.study_spec import list_studies, load_study
 
-    specs = [load_study(path) for path in list_studies(config_dirs).values()]
+    specs = [load_study(path) for path in list_studies(check_config_dirs(config_dirs)).values()]
     width = max((len(s.name) for s in specs), default=0)
+    paper_width = max((len(short_name(s.paper)) for s in specs), default=0)
     shown = 0
     for spec in specs:
         profiles = ", ".join(["full", *spec.profiles])
         runtime = f"; full profile on the reference machine: {spec.runtime}" if spec.runtime else ""
-        line = f"{spec.name:<{width}}  {spec.paper}  {spec.figure:<10}  {spec.description}"
+        line = f"{spec.name:<{width}}  {short_name(spec.paper):<{paper_width}}  {spec.figure:<10}  {spec.description}"
         if pattern.lower() in line.lower():
             print(f"{line}  [profiles: {profiles}{runtime}]")
             shown += 1
@@ -137,10 +198,18 @@ def reproduce_command(
 
 
 def report_command(path: Path) -> int:
-    """Rebuild a study folder's summary, claims, figures and report; print the claims."""
+    """Rebuild a study folder's summary, claims, figures and report; print the claims.
+
+    A study that is running keeps its own files: its partial report goes to PATH/partial/.
+    """
+    from bioswim.lock import lock_holder
     from bioswim.study import aggregate
 
-    outcome = aggregate(path)
+    holder = lock_holder(path) if path.is_dir() else None
+    out = None if holder is None else path / "partial"
+    if out is not None:
+        print(f"bioswim: {path} is running (pid {holder}): its partial report goes to {out}/", file=sys.stderr)
+    outcome = aggregate(path, out)
     print_outcome(path, outcome)
     return 0 if outcome.all_ok() else 1
 

@@ -9,7 +9,6 @@ import gymnasium as gym
 import numpy as np
 from pydantic import Field
 
-from bioswim.entries import make_robot, make_task
 from bioswim.errors import ConfigError
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.control_steps import command_times, control_times, substeps
@@ -194,8 +193,3 @@ class SwimSpeed(gym.Env):
         from bioswim.tasks.swim_speed_vector import SwimSpeedVector
 
         return SwimSpeedVector(self, num_envs) if isinstance(self.robot, FishODE) else None
-
-
-def make_fish_speed(robot: dict[str, Any] | None = None, **task: Any) -> SwimSpeed:
-    """Gymnasium entry point: the ODE fish (conf/robot/fish_ode.yaml) in the speed task (conf/task/swim_speed.yaml)."""
-    return make_task("swim_speed", make_robot("fish_ode", **(robot or {})), **task)

@@ -10,7 +10,7 @@ from gymnasium.vector.utils import batch_space
 
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.fish_ode import BatchIntegrator
-from bioswim.tasks.swim_speed import DISCRETE_COMMANDS, SpeedOverWindow, SwimSpeed, make_fish_speed
+from bioswim.tasks.swim_speed import DISCRETE_COMMANDS, SpeedOverWindow, SwimSpeed
 
 
 class SwimSpeedVector(VectorEnv):
@@ -74,6 +74,9 @@ class SwimSpeedVector(VectorEnv):
         return np.stack(state, axis=1).astype(np.float32)
 
 
-def make_fish_speed_vector(num_envs: int = 1, robot: dict[str, Any] | None = None, **task: Any) -> SwimSpeedVector:
-    """Gymnasium vector entry point: num_envs fish on the batched numpy path."""
-    return SwimSpeedVector(make_fish_speed(robot, **task), num_envs)
+def make_fish_speed_vector(num_envs: int = 1, **kwargs: Any) -> SwimSpeedVector:
+    """Gymnasium vector entry point: num_envs fish on the batched numpy path (the keys `make_env` takes)."""
+    from bioswim.tasks.registry import make_env  # the registry names this entry point: imported when called
+
+    kwargs.pop("render_mode", None)
+    return SwimSpeedVector(make_env(**kwargs), num_envs)

@@ -21,7 +21,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from hydra.core.hydra_config import HydraConfig
-from hydra.core.utils import JobReturn, JobRuntime, JobStatus, env_override, setup_globals
+from hydra.core.utils import JobReturn, JobRuntime, JobStatus, _save_config, env_override, setup_globals
 from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict, read_write
@@ -113,6 +113,10 @@ class LocalLauncher(ContextLauncher):
         Path(output_dir).mkdir(parents=True, exist_ok=True)
         ret = JobReturn()
         ret.cfg = composer.compose(overrides)
+        if full.hydra.output_subdir is not None:  # the job's overrides, as Hydra's run_job records them; its
+            # config.yaml is bioswim's resolved one beside it, hydra.yaml the study folder's multirun.yaml (writing
+            # both per job, as run_job does, made fish_speed's 312 runs 55% slower)
+            _save_config(full.hydra.overrides.task, "overrides.yaml", Path(output_dir) / str(full.hydra.output_subdir))
         ret.hydra_cfg = full
         ret.overrides = OmegaConf.to_container(full.hydra.overrides.task)
         ret.working_dir = os.getcwd()

@@ -1,0 +1,45 @@
+"""Pictures of a robot's current state: a MuJoCo robot from a camera tracking its root body, the ODE fish from above.
+
+A MuJoCo robot is drawn by `mujoco.Renderer` (headless with MUJOCO_GL=egl), shadows and reflections off; the
+ODE fish as the simulator's top view (seed 001, Fig. 4).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from bioswim.tasks.fish_drawing import FishDrawing
+
+
+def robot_view(robot, height: int, width: int) -> tuple[Callable[[], np.ndarray], Callable[[], None]]:
+    """A function that draws the robot's current state as an RGB image (height, width, 3), and one that frees it."""
+    if hasattr(robot, "model"):
+        return mujoco_view(robot, height, width)
+    drawing = FishDrawing(height, width)
+    return (lambda: drawing.draw(robot.position(), robot.fin_angle())), (lambda: None)
+
+
+def mujoco_view(robot, height: int, width: int) -> tuple[Callable[[], np.ndarray], Callable[[], None]]:
+    """Draw the robot's MuJoCo state from a camera tracking its root body; and free the renderer."""
+    import mujoco
+
+    model, data = robot.model, robot.data
+    renderer = mujoco.Renderer(model, height, width)
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    camera.trackbodyid = 1
+    camera.distance = 0.9 * model.stat.extent
+    camera.elevation = -50.0
+    camera.azimuth = 120.0
+    options = mujoco.MjvOption()
+    scene_flags = renderer.scene.flags
+    scene_flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+    scene_flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+
+    def draw() -> np.ndarray:
+        renderer.update_scene(data, camera=camera, scene_option=options)
+        return renderer.render().copy()
+
+    return draw, renderer.close

@@ -1,0 +1,81 @@
+"""`bioswim status`, `report` on a running study, and `run --dry-run` on a real smoke study folder."""
+
+import json
+import os
+import shutil
+
+import pytest
+
+from bioswim.cli import main
+from bioswim.learn.checkpoint import FOLDER, MANIFEST
+from bioswim.lock import lock_holder, study_lock
+
+STUDY = ["study=fish_speed", "profile=smoke"]
+
+
+@pytest.fixture(scope="module")
+def finished_study(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("status") / "study"
+    assert main(["run", *STUDY, f"hydra.sweep.dir={folder}"]) == 0
+    return folder
+
+
+@pytest.fixture
+def study(finished_study, tmp_path):
+    folder = tmp_path / "study"
+    shutil.copytree(finished_study, folder)
+    return folder
+
+
+def runs_of(folder):
+    return sorted(path for path in (folder / "runs").iterdir())
+
+
+def test_status_counts_finished_failed_running_and_left_runs(study, capsys):
+    first, second, third, *_ = runs_of(study)
+    (first / "result.json").unlink()  # started (it has its config), no result: running while the lock is held
+    result = json.loads((second / "result.json").read_text())
+    (second / "result.json").write_text(json.dumps({**result, "status": "failed", "error": "ValueError: bad"}))
+    shutil.rmtree(third)  # never started: left
+    (first / FOLDER).mkdir()
+    (first / FOLDER / MANIFEST).write_text(json.dumps({"env_steps": 10}))
+    with study_lock(study):
+        assert lock_holder(study) == str(os.getpid())
+        assert main(["status", str(study)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].endswith(f"running (pid {os.getpid()}): 9 runs: 6 finished, 1 failed, 1 running, 1 left")
+    assert f"  running: {first.name}: checkpoint at 10 env steps" in lines
+    assert f"  failed: {second.name}: ValueError: bad" in lines
+    assert "left: 2.0 runs at the finished runs' mean of" in lines[-1]  # one left, one running
+    assert lock_holder(study) is None
+    assert main(["status", str(study)]) == 0
+    assert "not running" in capsys.readouterr().out.splitlines()[0]
+
+
+def test_status_of_a_folder_that_is_no_study_is_exit_2(tmp_path, capsys):
+    assert main(["status", str(tmp_path)]) == 2
+    assert "not a study folder" in capsys.readouterr().err
+
+
+def test_report_on_a_running_study_writes_its_partial_report_apart(study, capsys):
+    before = {path: path.read_bytes() for path in study.rglob("*") if path.is_file() and path.name != ".bioswim.lock"}
+    (runs_of(study)[0] / "result.json").unlink()
+    with study_lock(study):
+        main(["report", str(study)])
+    assert "is running" in capsys.readouterr().err
+    assert (study / "partial" / "report.md").is_file() and (study / "partial" / "summary.csv").is_file()
+    for path, content in before.items():  # the study's own files are as they were
+        if path.name != "result.json":
+            assert path.read_bytes() == content, path
+
+
+def test_dry_run_lists_each_run_and_what_would_happen_and_writes_nothing(study, tmp_path, capsys):
+    shutil.rmtree(runs_of(study)[0])
+    assert main(["run", *STUDY, f"hydra.sweep.dir={study}", "--dry-run"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == f"fish_speed, profile smoke: 9 runs into {study}"
+    assert sum(line.endswith(": finished: skipped") for line in lines) == 8
+    assert sum(line.endswith(": runs") for line in lines) == 1
+    fresh = tmp_path / "fresh"
+    assert main(["run", *STUDY, f"hydra.sweep.dir={fresh}", "--dry-run"]) == 0
+    assert not fresh.exists()

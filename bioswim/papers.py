@@ -18,8 +18,9 @@ def papers() -> dict[str, dict[str, str]]:
 
 
 def short_name(paper: str) -> str:
-    """The paper's short name (`fish speed`), or its file name when it is not one of the four."""
-    return papers().get(paper, {}).get("short", paper)
+    """The paper's number and short name (`001 fish speed`), or its file name when it is not one of the four."""
+    short = papers().get(paper, {}).get("short")
+    return f"{paper.split('_', 1)[0]} {short}" if short else paper
 
 
 def title(paper: str) -> str:

@@ -57,7 +57,8 @@ class StudyRunner:
         plan = self.plan(overrides)
         replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
         done = {name for name in plan.run_names if finished_config_hash(plan.sweep_dir / "runs" / name)}
-        lines = [f"{plan.study.name}, profile {plan.profile}: {len(plan.run_names)} runs into {plan.sweep_dir}"]
+        count = len(plan.run_names)
+        lines = [f"{plan.study.name}, profile {plan.profile}: {count} run{'s' * (count != 1)} into {plan.sweep_dir}"]
         for name in plan.run_names:
             state = "runs"
             if name in replaced:

@@ -40,7 +40,15 @@ values:
 figures:
   - file: depth.png
     caption: Depth against time with the commanded profile (Fig. 10)
-    plot: {_target_: bioswim.analysis.plots.series_overlay, x: t, columns: [z, z_d], xlabel: time (s), ylabel: depth (m)}
+    plot:
+      _target_: bioswim.analysis.plots.series_overlay
+      x: t
+      columns: [z, z_d]
+      xlabel: time (s)
+      ylabel: depth (m)
+      band: 0.02  # the paper's hold: within ±0.02 m of the set-point
+      band_around: z_d
+      band_label: "paper: z_d ± 0.02 m"
 tables:
   - _target_: bioswim.analysis.tables.summary_columns
     title: Depth control, measured

@@ -68,6 +68,11 @@ figures:
       evaluated: eval_roughness_h
       xlabel: policy trained on roughness (× H)
       ylabel: terrain roughness (× H)
+      paper: &paper_table  # the paper's table by terrain walked (× H), then by the policy's terrain (× H)
+        0.0: {0.0: 6.75, 0.5: 6.48, 1.0: 6.07, 1.5: 6.26}
+        0.5: {0.0: 5.79, 0.5: 6.36, 1.0: 5.98, 1.5: 5.61}
+        1.0: {0.0: 5.09, 0.5: 5.16, 1.0: 5.77, 1.5: 5.39}
+        1.5: {0.0: 4.82, 0.5: 4.96, 1.0: 4.92, 1.5: 5.13}
   - file: learning_curve.png
     caption: Evaluation return against env steps, per training terrain
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [train_roughness_h]}
@@ -77,8 +82,4 @@ tables:
     value: distance_m
     trained: train_roughness_h
     evaluated: eval_roughness_h
-    paper:  # the paper's table by terrain walked (× H), then by the policy's terrain (× H)
-      0.0: {0.0: 6.75, 0.5: 6.48, 1.0: 6.07, 1.5: 6.26}
-      0.5: {0.0: 5.79, 0.5: 6.36, 1.0: 5.98, 1.5: 5.61}
-      1.0: {0.0: 5.09, 0.5: 5.16, 1.0: 5.77, 1.5: 5.39}
-      1.5: {0.0: 4.82, 0.5: 4.96, 1.0: 4.92, 1.5: 5.13}
+    paper: *paper_table  # the figure's

@@ -15,8 +15,7 @@ ROOT = Path(__file__).resolve().parents[1]
 LAYERS = [
     {"errors"},
     {"provenance", "config", "lock", "interrupts"},
-    {"papers"},
-    {"entries"},  # builds from conf/ what a _target_ names (imported by name, not by module)
+    {"entries", "papers"},  # builds from conf/ what a _target_ names (imported by name); the papers' names
     {"records", "deviations"},
     {"robots"},  # physics only
     {"tasks"},

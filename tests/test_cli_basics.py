@@ -33,4 +33,4 @@ def test_every_study_s_paper_has_a_short_name_and_a_title_and_list_shows_it(caps
     assert cited <= set(papers())
     assert all(short_name(paper) != paper and title(paper) for paper in cited)
     assert main(["list", "fish_speed"]) == 0
-    assert "  fish speed  " in capsys.readouterr().out
+    assert "  001 fish speed  " in capsys.readouterr().out

@@ -1,5 +1,8 @@
 """Hydra's own flags on `bioswim run`: --cfg, --resolve, --info, -c, and what it refuses; each run's .hydra/."""
 
+import subprocess
+import sys
+
 import pytest
 import yaml
 
@@ -27,10 +30,12 @@ def test_resolve_resolves_the_interpolations(tmp_path, capsys):
     assert yaml.safe_load(capsys.readouterr().out)["hydra"]["sweep"]["dir"] == str(folder)
 
 
-def test_info_prints_hydra_s_defaults_list(tmp_path, capsys):
-    assert main([*STUDY, f"hydra.sweep.dir={tmp_path / 'study'}", "--info", "defaults"]) == 0
-    out = capsys.readouterr().out
-    assert "Defaults List" in out and "robot/fish_ode" in out
+def test_info_prints_hydra_s_defaults_list(tmp_path):
+    """In a process of its own: Hydra logs --info through a handler that keeps the stdout it first found."""
+    command = [sys.executable, "-m", "bioswim.cli", *STUDY, f"hydra.sweep.dir={tmp_path / 'study'}", "--info"]
+    shown = subprocess.run([*command, "defaults"], capture_output=True, text=True, timeout=120)
+    assert shown.returncode == 0, shown.stderr
+    assert "Defaults List" in shown.stdout and "robot/fish_ode" in shown.stdout
     assert not (tmp_path / "study").exists()
 
 

@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 
 from bioswim.cli import main
+from bioswim.papers import short_name
 from bioswim.sweep.plan import plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
 
@@ -281,15 +282,15 @@ def test_list_names_every_study_with_its_paper_and_figure(capsys):
     for name, path in list_studies().items():
         spec = load_study(path)
         line = next(line for line in out.splitlines() if line.startswith(name))
-        assert spec.paper in line and spec.figure in line and spec.description in line
+        assert short_name(spec.paper) in line and spec.figure in line and spec.description in line
 
 
 def test_list_with_a_pattern_shows_the_matching_studies_only(capsys):
     assert run_cli("list", "BEAVER") == 0
     names = [line.split()[0] for line in capsys.readouterr().out.splitlines()]
     assert names == ["beaver_ablation", "beaver_pitch"]
-    assert run_cli("list", "001_13bf") == 0  # a paper's file
-    assert all(line.split()[1].startswith("001_") for line in capsys.readouterr().out.splitlines())
+    assert run_cli("list", "001 fish") == 0  # a paper, by its number and short name
+    assert all(line.split()[1] == "001" for line in capsys.readouterr().out.splitlines())
     assert run_cli("list", "no-such-study") == 2
     assert "no study matches 'no-such-study'" in capsys.readouterr().err
 

@@ -11,6 +11,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+plt.rcParams["svg.fonttype"] = "none"  # SVG text stays text: searchable, and editable for a paper's figure
+
 CORNER_MARK: ContextVar[str | None] = ContextVar("corner_mark", default=None)  # set by figure_mark
 
 
@@ -32,11 +34,15 @@ def figure_mark(text: str | None):
         CORNER_MARK.reset(token)
 
 
+DPI = 200  # PNG resolution; the SVG beside it is resolution-free
+
+
 def save(fig, path: Path) -> None:
-    """Write a figure to a PNG file (with the corner mark, if one is set) and free it."""
+    """Write a figure to a PNG file and an SVG beside it (with the corner mark, if one is set) and free it."""
     fig.tight_layout()
     if CORNER_MARK.get():
         fig.text(0.995, 0.005, CORNER_MARK.get(), ha="right", va="bottom", fontsize=8, color="firebrick", alpha=0.8)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
+    fig.savefig(path.with_suffix(".svg"))
     plt.close(fig)

@@ -14,10 +14,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import MaxNLocator
 
 from bioswim.analysis.figure_files import save
+from bioswim.analysis.labels import axis_label, value_label, values_label
 from bioswim.analysis.statistics import mean_interval
-from bioswim.analysis.tables import cross_table, group_label, ok_runs, optimum_table, seed_mean
+from bioswim.analysis.tables import cross_table, ok_runs, optimum_table, paper_cell, seed_mean
 
 
 def metric_vs_sweep(
@@ -39,15 +41,15 @@ def metric_vs_sweep(
         rows = means if value is None else means[means[panel] == value]
         for name, line in rows.groupby(hue, sort=True):
             line = line.sort_values(x)
-            (drawn,) = ax.plot(line[x], line[y], marker="o", markersize=3, label=str(name))
+            (drawn,) = ax.plot(line[x], line[y], marker="o", markersize=3, label=value_label(hue, name))
             best = line.loc[line[y].idxmax()]
             ax.plot(best[x], best[y], marker="*", markersize=12, color=drawn.get_color(), markeredgecolor="k")
-        ax.set_title(f"{panel} = {value:g}" if value is not None else "")
-        ax.set_xlabel(xlabel or x)
+        ax.set_title(value_label(panel, value) if value is not None else "")
+        ax.set_xlabel(xlabel or axis_label(x))
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel(ylabel or y)
+    axes[0][0].set_ylabel(ylabel or axis_label(y))
     if axes[0][-1].get_legend_handles_labels()[0]:
-        axes[0][-1].legend(title=hue, fontsize=8)
+        axes[0][-1].legend(fontsize=8)
     save(fig, path)
 
 
@@ -67,12 +69,13 @@ def optimum_vs(
     fig, ax = plt.subplots(figsize=(4.6, 3.6))
     for name, line in table.groupby(hue, sort=True) if hue else [("", table)]:
         line = line.sort_values(along)
-        ax.plot(line[along], line[f"best_{over}"], marker="o", label=str(name))
-    ax.set_xlabel(xlabel or along)
-    ax.set_ylabel(ylabel or f"best {over}")
+        ax.plot(line[along], line[f"best_{over}"], marker="o", label=value_label(hue, name) if hue else "")
+    ax.set_xlabel(xlabel or axis_label(along))
+    ax.set_ylabel(ylabel or f"best {axis_label(over)}")
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=6))  # stiffnesses with many digits: fewer ticks, no overlap
     ax.grid(alpha=0.3)
     if hue:
-        ax.legend(title=hue, fontsize=8)
+        ax.legend(fontsize=8)
     save(fig, path)
 
 
@@ -85,7 +88,7 @@ def groups_of(summary: pd.DataFrame, by: list[str]):
         return []
     if not by:
         return [("", runs)]
-    return [(group_label(by, values), rows) for values, rows in runs.groupby(by, sort=True)]
+    return [(values_label(by, values), rows) for values, rows in runs.groupby(by, sort=True)]
 
 
 def learning_curve(records, path: Path, x: str = "env_steps", y: str = "eval_return", by: list[str] = ()) -> None:
@@ -102,8 +105,8 @@ def learning_curve(records, path: Path, x: str = "env_steps", y: str = "eval_ret
         (line,) = ax.plot(steps, mean, label=f"{label} (n = {len(curves)} seeds, 95% CI)".strip())
         low, high = [band.low for band in bands], [band.high for band in bands]
         ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.25)
-    ax.set_xlabel(x.replace("_", " "))
-    ax.set_ylabel(y.replace("_", " "))
+    ax.set_xlabel(axis_label(x))
+    ax.set_ylabel(axis_label(y))
     ax.grid(alpha=0.3)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=8)
@@ -143,14 +146,27 @@ def learned_vs_reference(records, path: Path, by: list[str] = ()) -> None:
     save(fig, path)
 
 
-def series_overlay(records, path: Path, x: str, columns: list[str], xlabel: str = "", ylabel: str = "") -> None:
-    """Columns of each finished run's metrics.csv against x, a panel per run."""
+def series_overlay(
+    records,
+    path: Path,
+    x: str,
+    columns: list[str],
+    xlabel: str = "",
+    ylabel: str = "",
+    band: float | None = None,
+    band_around: str | None = None,
+    band_label: str = "",
+) -> None:
+    """Columns of each finished run's metrics.csv against x, a panel per run; a band of ± `band` about a column."""
     runs = ok_runs(records.summary)
     fig, axes = plt.subplots(1, max(1, len(runs)), figsize=(5 * max(1, len(runs)), 3.2), squeeze=False, sharey=True)
     for ax, (_, row) in zip(axes[0], runs.iterrows(), strict=False):
         table = records.table(row["run"])
+        if band is not None:  # e.g. the paper's hold band about the set-point
+            centre = table[band_around or columns[0]]
+            ax.fill_between(table[x], centre - band, centre + band, color="0.6", alpha=0.3, lw=0, label=band_label)
         for column in columns:
-            ax.plot(table[x], table[column], lw=1, label=column)
+            ax.plot(table[x], table[column], lw=1, label=axis_label(column))
         ax.set_title(f"seed {row['seed']}", fontsize=9)
         ax.set_xlabel(xlabel or x)
         ax.grid(alpha=0.3)
@@ -178,6 +194,7 @@ def episode_rewards(records, path: Path, by: list[str] = (), paper_mm_s: dict[st
             ax.errorbar(curve["episode"], mean, yerr=3.0 * std, marker="o", ms=3, capsize=2, label=label_)
         ax.set_title(label, fontsize=9)
         ax.set_xlabel("episode")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_ylabel("reward: speed (mm/s)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
@@ -204,6 +221,8 @@ def parameter_traces(records, path: Path, parameters: list[str], by: list[str] =
             axes[r][c].tick_params(labelsize=7)
     for ax in axes[-1]:
         ax.set_xlabel("episode", fontsize=8)
+    for ax in axes.flat:
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     save(fig, path)
 
 
@@ -237,15 +256,15 @@ def folded_gait(records, path: Path, window_s: float = 3.0, by: list[str] = ()) 
             ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("phase (cycles)")
-    axes[0][0].legend(title="actuator", fontsize=7, ncol=4)
-    axes[0][1].legend(title="joint", fontsize=7, ncol=4)
+    for ax, title in zip(axes[0], ("actuator", "joint"), strict=True):  # above the panels, not over the data
+        ax.legend(title=title, fontsize=7, ncol=5, loc="lower center", bbox_to_anchor=(0.5, 1.02), frameon=False)
     save(fig, path)
 
 
 def metric_by_variant(records, path: Path, metric: str, variant: list[str], ylabel: str | None = None) -> None:
     """The metric of each run (dots) and its mean over seeds (bar) for each combination of the `variant` keys."""
     runs = ok_runs(records.summary)
-    labels = [group_label(variant, tuple(row[k] for k in variant)) for _, row in runs.iterrows()]
+    labels = [values_label(variant, tuple(row[k] for k in variant)) for _, row in runs.iterrows()]
     names = sorted(set(labels))
     fig, ax = plt.subplots(figsize=(1.6 * max(2, len(names)) + 1.5, 3.6))
     for i, name in enumerate(names):
@@ -259,19 +278,40 @@ def metric_by_variant(records, path: Path, metric: str, variant: list[str], ylab
 
 
 def cross_heatmap(
-    records, path: Path, value: str, trained: str, evaluated: str, xlabel: str = "", ylabel: str = ""
+    records,
+    path: Path,
+    value: str,
+    trained: str,
+    evaluated: str,
+    xlabel: str = "",
+    ylabel: str = "",
+    paper: dict[float, dict[float, float]] | None = None,
 ) -> None:
-    """The mean of `value` for each (evaluated row, trained column) pair as a heatmap with its numbers."""
+    """The mean of `value` for each (evaluated row, trained column) pair as a heatmap with its numbers.
+
+    `paper` (keyed by the evaluated value, then the trained one): the paper's table beside it, on one scale.
+    """
     table = cross_table(records.summary, value, trained, evaluated)
-    fig, ax = plt.subplots(figsize=(1.3 * max(2, table.shape[1]) + 2.0, 1.0 * max(2, table.shape[0]) + 1.2))
-    image = ax.imshow(table.to_numpy(dtype=float), cmap="viridis", aspect="auto")
-    for (i, j), number in np.ndenumerate(table.to_numpy(dtype=float)):
-        ax.text(j, i, f"{number:.2f}", ha="center", va="center", color="w", fontsize=9)
-    ax.set_xticks(range(table.shape[1]), [f"{c:g}" for c in table.columns])
-    ax.set_yticks(range(table.shape[0]), [f"{r:g}" for r in table.index])
-    ax.set_xlabel(xlabel or trained)
-    ax.set_ylabel(ylabel or evaluated)
-    fig.colorbar(image, ax=ax, label=value)
+    ours = table.to_numpy(dtype=float)
+    panels = [("bioswim", ours)]
+    if paper:
+        cells = [[paper_cell(paper_cell(paper, r) or {}, c) for c in table.columns] for r in table.index]
+        panels.append(("paper", np.array([[np.nan if v is None else v for v in row] for row in cells], dtype=float)))
+    width = 1.3 * max(2, table.shape[1]) + 1.0
+    fig, axes = plt.subplots(1, len(panels), figsize=(width * len(panels) + 1.0, max(2, table.shape[0]) + 1.2))
+    axes = np.atleast_1d(axes)
+    limits = np.nanmin([np.nanmin(p) for _, p in panels]), np.nanmax([np.nanmax(p) for _, p in panels])
+    for ax, (name, numbers) in zip(axes, panels, strict=True):
+        image = ax.imshow(numbers, cmap="viridis", aspect="auto", vmin=limits[0], vmax=limits[1])
+        for (i, j), number in np.ndenumerate(numbers):
+            shown = 0.0 if round(number, 2) == 0 else number  # no "-0.00"
+            ax.text(j, i, f"{shown:.2f}", ha="center", va="center", color="w", fontsize=9)
+        ax.set_xticks(range(table.shape[1]), [f"{c:g}" for c in table.columns])
+        ax.set_yticks(range(table.shape[0]), [f"{r:g}" for r in table.index])
+        ax.set_xlabel(xlabel or axis_label(trained))
+        ax.set_ylabel(ylabel or axis_label(evaluated))
+        ax.set_title(name if len(panels) > 1 else "", fontsize=9)
+    fig.colorbar(image, ax=axes[-1], label=axis_label(value))  # one scale for both panels
     save(fig, path)
 
 

@@ -31,6 +31,9 @@ CONF_DIR = PACKAGE_ROOT / "conf"
 STUDIES_DIR = PACKAGE_ROOT / "studies"
 
 
+SEED_LIMIT = 2**32  # numpy's global seed (np.random.seed) takes 0 ≤ seed < 2³²
+
+
 def check_config_dirs(config_dirs: list[Path]) -> list[Path]:
     """The config folders, each an existing folder (a ConfigError, before anything is written, if not)."""
     for folder in config_dirs:
@@ -138,8 +141,8 @@ def validate_run_config(cfg: DictConfig) -> dict[str, dict[str, Any]]:
 def validate_resolved(container: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """`validate_run_config` on a config already resolved (`resolved_config`), which it leaves as it is."""
     seed = container.get("seed")
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise ConfigError(f"seed={seed!r}: expected a non-negative integer")
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < SEED_LIMIT:
+        raise ConfigError(f"seed={seed!r}: expected an integer from 0 to 2**32 - 1 (numpy's seeds)")
     params = {}
     for section in COMPONENTS:
         node = container.get(section)

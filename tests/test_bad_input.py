@@ -17,7 +17,7 @@ STUDY_FILE = REPO / "studies" / "fish_speed.yaml"
 PREFIX = "bioswim: error:"
 
 
-def run_bioswim(tmp_path: Path, *args: str, sweep_dir: Path | None = None) -> subprocess.CompletedProcess[str]:
+def run_bioswim(tmp_path: Path, *args: str, sweep_dir: Path | str | None = None) -> subprocess.CompletedProcess[str]:
     """`bioswim run ARGS profile=smoke hydra.sweep.dir=...` in tmp_path, as a subprocess."""
     sweep_dir = tmp_path / "study" if sweep_dir is None else sweep_dir
     command = [sys.executable, "-m", "bioswim.cli", "run", *args, "profile=smoke", f"hydra.sweep.dir={sweep_dir}"]
@@ -102,7 +102,12 @@ OVERRIDE_CASES = {
         ["study=fish_speed", "robot.integrator=rk4"],
         ["robot.integrator", "rk4", "exact", "backward_euler", "semi_implicit_euler"],
     ),
-    "negative_seed": (["study=fish_speed", "seed=-1"], ["seed", "-1", "non-negative"]),
+    "negative_seed": (["study=fish_speed", "seed=-1"], ["seed", "-1", "from 0 to 2**32 - 1"]),
+    "seed_beyond_numpy": (["study=fish_speed", "seed=4294967296"], ["seed", "4294967296", "from 0 to 2**32 - 1"]),
+    "run_name_too_long": (
+        ["study=fish_speed", f"algo.phase_deg={'1' * 250},2"],  # a swept value names the run folders
+        ["run folder name", "255"],
+    ),
     "robot_the_task_is_not_for": (
         ["study=fish_speed", "robot=beaver"],
         ["SwimSpeed does not fit robot", "Beaver", "command_limit_deg"],
@@ -186,6 +191,18 @@ def test_study_with_a_bad_claim(tmp_path: Path, change: tuple[str, str], expecte
     result = run_bioswim(tmp_path, "--config-dir", str(tmp_path / "cfg"), "study=bad_claim")
     assert_bad_input(result, tmp_path, str(path), *expected)
     assert snapshot(tmp_path) == before
+
+
+def test_an_empty_sweep_dir_is_refused_not_the_working_directory(tmp_path: Path) -> None:
+    result = run_bioswim(tmp_path, "study=fish_speed", sweep_dir="")
+    assert_bad_input(result, tmp_path, "hydra.sweep.dir is empty")
+    assert snapshot(tmp_path) == {}
+
+
+def test_a_sweep_dir_name_over_the_file_system_s_limit_is_refused(tmp_path: Path) -> None:
+    result = run_bioswim(tmp_path, "study=fish_speed", sweep_dir=tmp_path / ("x" * 300))
+    assert_bad_input(result, tmp_path, "hydra.sweep.dir", "300 bytes", "255")
+    assert snapshot(tmp_path) == {}
 
 
 def test_sweep_dir_is_an_existing_file(tmp_path: Path) -> None:

@@ -34,3 +34,17 @@ def test_every_study_s_paper_has_a_short_name_and_a_title_and_list_shows_it(caps
     assert all(short_name(paper) != paper and title(paper) for paper in cited)
     assert main(["list", "fish_speed"]) == 0
     assert "  001 fish speed  " in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("fps", ["nan", "inf", "1e-300", "0", "-5", "5000"])
+def test_render_refuses_a_frame_rate_no_gif_can_hold(tmp_path, capsys, fps):
+    assert main(["render", str(tmp_path), "--fps", fps]) == 2
+    assert "--fps" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("noise", ["nan", "inf", "-0.1"])
+def test_fit_synthesize_refuses_a_noise_that_is_not_a_finite_non_negative_number(tmp_path, capsys, noise):
+    assert main(["fit", "synthesize", "--out", str(tmp_path / "syn"), "--noise-deg", noise]) == 2
+    assert "--noise-deg" in capsys.readouterr().err
+    assert not (tmp_path / "syn").exists()

@@ -279,20 +279,20 @@ def test_any_amplitude_beyond_the_servo_range_is_rejected(limit: float, data: st
 
 
 @SETTINGS
-@given(st.integers(min_value=0, max_value=2**63 - 1))
-def test_any_non_negative_seed_is_accepted(seed: int) -> None:
+@given(st.integers(min_value=0, max_value=2**32 - 1))
+def test_any_seed_numpy_takes_is_accepted(seed: int) -> None:
     cfg = base_config()
     cfg.seed = seed
     assert validate_run_config(cfg) == validate_run_config(base_config())  # accepted; the components unchanged
 
 
 @SETTINGS
-@given(st.integers(max_value=-1) | st.floats() | st.text() | st.booleans() | st.none())
+@given(st.integers(max_value=-1) | st.integers(min_value=2**32) | st.floats() | st.text() | st.booleans() | st.none())
 def test_any_other_seed_is_rejected(seed: Any) -> None:
     assume(not isinstance(seed, str) or "${" not in seed)  # an interpolation is not a plain value
     cfg = base_config()
     cfg.seed = seed
-    with pytest.raises(ConfigError, match=r"^seed=.*: expected a non-negative integer$"):
+    with pytest.raises(ConfigError, match=r"^seed=.*: expected an integer from 0 to 2\*\*32 - 1 \(numpy's seeds\)$"):
         validate_run_config(cfg)
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from importlib.metadata import version
@@ -24,6 +25,7 @@ bioswim fit fin|thrust|drag TABLE --out DIR  fit the fish model to recorded tabl
 bioswim fit beaver --out DIR               identify the beaver's pitch dynamics from the paper's open-loop ranges"""
 
 
+FPS_RANGE = (0.01, 1000.0)  # frames per second a GIF can hold (its frame delay: 1/100 s to 655 s)
 INFO = ["all", "config", "defaults", "defaults-tree", "plugins", "searchpath"]  # Hydra's --info choices
 SHELL_COMPLETION = (
     "--shell-completion: not offered: Hydra completes an app run as `python app.py`, not a subcommand; "
@@ -221,8 +223,8 @@ def render_command(run_dir: Path, out: Path | None, fps: float) -> int:
     out = out or run_dir / "episode.gif"
     if out.suffix.lower() not in (".gif", ".mp4"):
         raise ConfigError(f"--out {out}: give a .gif or .mp4 file")
-    if fps <= 0:
-        raise ConfigError(f"--fps {fps:g}: must be positive")
+    if not (math.isfinite(fps) and FPS_RANGE[0] <= fps <= FPS_RANGE[1]):
+        raise ConfigError(f"--fps {fps:g}: must be from {FPS_RANGE[0]:g} to {FPS_RANGE[1]:g}")
     frames, written, control_dt_s = render_run(run_dir, out, fps=fps)
     capped = f" (one frame per {control_dt_s:g}-s control step at most: --fps {fps:g} cannot be met)"
     print(f"{out}: {frames} frames at {written:.3g} fps{capped if written < 0.99 * fps else ''}")

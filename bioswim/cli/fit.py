@@ -126,8 +126,8 @@ def parse_params(text: str) -> dict[str, float]:
 def synthesize_command(args: argparse.Namespace) -> int:
     """Write traces.csv, thrust.csv and drag.csv from the given parameters."""
     values = parse_params(args.params)
-    if args.noise_deg < 0:
-        raise ConfigError(f"--noise-deg {args.noise_deg:g}: must be ≥ 0")
+    if not (math.isfinite(args.noise_deg) and args.noise_deg >= 0):
+        raise ConfigError(f"--noise-deg {args.noise_deg:g}: must be a finite number ≥ 0")
     rng = np.random.default_rng(args.seed)
     fin = synthesize_fin(values, rng, noise_deg=args.noise_deg)
     thrust = synthesize_thrust(fin, values["Ct"], rng)

@@ -22,6 +22,7 @@ from bioswim.sweep.hydra_private import BasicSweeper, get_overrides_dirname
 from bioswim.sweep.study_spec import StudySpec, find_study, hydra_value, load_study
 
 GROUPS = ("robot", "task", "algo", "evaluate", "profile")
+NAME_MAX = 255  # bytes in one file or folder name (Linux's ext4, XFS, tmpfs; macOS's APFS)
 
 
 @dataclass
@@ -141,6 +142,12 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) 
     plan.run_names = [
         get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in plan.jobs
     ]
+    long_name = next((name for name in plan.run_names if len(name.encode()) > NAME_MAX), None)
+    if long_name is not None:
+        raise ConfigError(
+            f"run folder name of {len(long_name.encode())} bytes (the file system allows {NAME_MAX}): "
+            f"{long_name[:60]}...; sweep fewer keys at once, or shorter values"
+        )
     if validate:
         plan.validate(config_dirs)
     return plan
@@ -182,7 +189,14 @@ def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
     value = parse_override(line).value()
     if not isinstance(value, str) or "${" in line:
         raise ConfigError(f"{line}: give the folder as a plain path (no sweep, no interpolation)")
+    if not value.strip():
+        raise ConfigError("hydra.sweep.dir is empty: give the study's folder (it would be the working directory)")
     path = Path(value)
+    long_part = next((part for part in path.parts if len(part.encode()) > NAME_MAX), None)
+    if long_part is not None:
+        raise ConfigError(
+            f"hydra.sweep.dir: a folder name of {len(long_part.encode())} bytes (the file system allows {NAME_MAX})"
+        )
     for existing in (path, *path.parents):
         if existing.exists():
             if not existing.is_dir():

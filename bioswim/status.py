@@ -30,7 +30,8 @@ def study_status(study_dir: Path) -> list[str]:
     left = len(names) - len(finished) - len(failed) - len(running)
     state = f"running (pid {holder})" if holder is not None else "not running"
     lines = [
-        f"{plan.get('study', '?')} (profile {plan.get('profile', '?')}), {state}: {len(names)} runs: "
+        f"{plan.get('study', '?')} (profile {plan.get('profile', '?')}), {state}: {len(names)} "
+        f"run{'s' * (len(names) != 1)}: "
         f"{len(finished)} finished, {len(failed)} failed, {len(running)} running, {left} left"
     ]
     progress = {name: run_progress(runs / name) for name in started}

@@ -2,8 +2,9 @@
 
 Targets (issue 3): bioswim's PPO ≥ 0.95× the env-steps/s of a bare SB3 PPO script (same env and
 hyperparameters); PPO with 16 envs on bioswim's batched VecEnv ≥ 2× SB3's DummyVecEnv of 16 fish envs.
-All measured in this one process, one torch thread; DroQ's env-steps/s printed too, and, to show what bounds
-the 16-env ratio, the env's share of PPO's time and both VecEnvs' own step rates.
+All measured in this one process, one torch thread; to show what bounds the 16-env ratio, the env's share of
+PPO's time and both VecEnvs' own step rates. Then DroQ's updates per second against its separate critics
+before issue 20 (target ≥ 2×); `python bench/fish_learning.py droq` measures only that.
 """
 
 from __future__ import annotations

@@ -8,8 +8,10 @@ there), and the runner holds it open while the plan validates every job.
 from __future__ import annotations
 
 import contextlib
+import inspect
 import json
 import sys
+import typing
 from collections.abc import Callable
 from pathlib import Path
 
@@ -42,6 +44,7 @@ class StudyRunner:
         """The study's sweep with every job validated; the chosen launcher warms up meanwhile."""
         config_dirs = self.config_dirs_of(overrides)
         plan = plan_sweep(overrides, config_dirs, validate=False)
+        check_launcher_overrides(plan.hydra_overrides)
         with launcher_warm_up(plan.hydra_overrides):
             plan.validate(config_dirs)
         return plan
@@ -143,6 +146,39 @@ def launcher_warm_up(hydra_overrides: list[str]) -> contextlib.AbstractContextMa
     target = OmegaConf.load(entry).get("_target_")  # none in an entry that extends a plugin's (slurm)
     warm_up = getattr(import_target(target), "warm_up", None) if target else None
     return warm_up(hydra_overrides) if warm_up is not None else contextlib.nullcontext()
+
+
+def check_launcher_overrides(hydra_overrides: list[str]) -> None:
+    """Each `hydra.launcher.KEY=VALUE` of a bioswim launcher is a key its class takes, of its type: else exit 2."""
+    from pydantic import ConfigDict, TypeAdapter, ValidationError
+
+    from bioswim.sweep.compose import parse_override
+
+    chosen = [line.split("=", 1)[1] for line in hydra_overrides if line.startswith("hydra/launcher=")]
+    name = chosen[-1] if chosen else "local"
+    entry = CONF_DIR / "hydra" / "launcher" / f"{name}.yaml"
+    target = OmegaConf.load(entry).get("_target_") if entry.is_file() else None
+    if not target or not str(target).startswith("hydra_plugins.bioswim_plugins."):
+        return  # another plugin's launcher checks its own config (a typed Hydra schema)
+    constructor = import_target(target).__init__
+    allowed = sorted(set(inspect.signature(constructor).parameters) - {"self"})
+    try:
+        types = typing.get_type_hints(constructor)
+    except (NameError, TypeError):  # an annotation that does not resolve: check the keys only
+        types = {}
+    for line in (line for line in hydra_overrides if line.startswith("hydra.launcher.")):
+        key = line.split("=", 1)[0].removeprefix("hydra.launcher.").split(".")[0]
+        if key not in allowed:
+            raise ConfigError(f"unknown key hydra.launcher.{key} of launcher {name}; allowed: {', '.join(allowed)}")
+        annotation = types.get(key)
+        if annotation is None or "." in line.split("=", 1)[0].removeprefix("hydra.launcher."):
+            continue  # unannotated, or a key inside a nested value
+        value = parse_override(line).value()
+        try:
+            TypeAdapter(annotation, config=ConfigDict(arbitrary_types_allowed=True)).validate_python(value, strict=True)
+        except ValidationError:
+            shown = getattr(annotation, "__name__", str(annotation))
+            raise ConfigError(f"hydra.launcher.{key}={value!r}: expected {shown} (launcher {name})") from None
 
 
 def searchpath_dirs(overrides: list[str]) -> list[Path]:

@@ -108,6 +108,11 @@ OVERRIDE_CASES = {
         ["study=fish_speed", f"algo.phase_deg={'1' * 250},2"],  # a swept value names the run folders
         ["run folder name", "255"],
     ),
+    "launcher_value_of_the_wrong_type": (["study=fish_speed", "hydra.launcher.n_jobs=abc"], ["n_jobs", "expected int"]),
+    "unknown_launcher_key": (
+        ["study=fish_speed", "hydra/launcher=joblib", "hydra.launcher.njobs=2"],
+        ["unknown key hydra.launcher.njobs", "joblib", "n_jobs"],
+    ),
     "robot_the_task_is_not_for": (
         ["study=fish_speed", "robot=beaver"],
         ["SwimSpeed does not fit robot", "Beaver", "command_limit_deg"],

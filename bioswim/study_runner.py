@@ -136,14 +136,17 @@ class StudyRunner:
         return results, all_ok
 
 
-def launcher_warm_up(hydra_overrides: list[str]) -> contextlib.AbstractContextManager:
-    """The chosen launcher's `warm_up(hydra_overrides)` context, where its class offers one; else a no-op."""
+def chosen_launcher(hydra_overrides: list[str]) -> tuple[str, str | None]:
+    """The launcher's entry name and its class (None: another config folder's or plugin's, or slurm's)."""
     chosen = [line.split("=", 1)[1] for line in hydra_overrides if line.startswith("hydra/launcher=")]
     name = chosen[-1] if chosen else "local"
     entry = CONF_DIR / "hydra" / "launcher" / f"{name}.yaml"
-    if not entry.is_file():  # a launcher of another config folder or plugin: it starts its own way
-        return contextlib.nullcontext()
-    target = OmegaConf.load(entry).get("_target_")  # none in an entry that extends a plugin's (slurm)
+    return name, OmegaConf.load(entry).get("_target_") if entry.is_file() else None
+
+
+def launcher_warm_up(hydra_overrides: list[str]) -> contextlib.AbstractContextManager:
+    """The chosen launcher's `warm_up(hydra_overrides)` context, where its class offers one; else a no-op."""
+    _, target = chosen_launcher(hydra_overrides)
     warm_up = getattr(import_target(target), "warm_up", None) if target else None
     return warm_up(hydra_overrides) if warm_up is not None else contextlib.nullcontext()
 
@@ -154,10 +157,7 @@ def check_launcher_overrides(hydra_overrides: list[str]) -> None:
 
     from bioswim.sweep.compose import parse_override
 
-    chosen = [line.split("=", 1)[1] for line in hydra_overrides if line.startswith("hydra/launcher=")]
-    name = chosen[-1] if chosen else "local"
-    entry = CONF_DIR / "hydra" / "launcher" / f"{name}.yaml"
-    target = OmegaConf.load(entry).get("_target_") if entry.is_file() else None
+    name, target = chosen_launcher(hydra_overrides)
     if not target or not str(target).startswith("hydra_plugins.bioswim_plugins."):
         return  # another plugin's launcher checks its own config (a typed Hydra schema)
     constructor = import_target(target).__init__

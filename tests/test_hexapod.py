@@ -13,6 +13,7 @@ from omegaconf import OmegaConf
 from bioswim.config import validate_component
 from bioswim.entries import make_robot
 from bioswim.robots.hexapod import JOINTS, Hexapod
+from bioswim.robots.terrain import window_relief
 
 TERRAINS = (0.0, 0.5, 1.0, 1.5)  # roughness in units of H: flat, 0.5H, 1H, 1.5H rugged
 FEMURS, TIBIAS = slice(1, 18, 3), slice(2, 18, 3)
@@ -39,7 +40,7 @@ def test_model(robot):
     assert np.all(m.actuator_biastype == mujoco.mjtBias.mjBIAS_AFFINE)  # velocity servos: −kv·q̇ bias
     assert np.all(m.actuator_gainprm[:, 0] == -m.actuator_biasprm[:, 2])
     assert np.all(m.jnt_limited[1:])
-    assert robot.standing_height_m == 0.1
+    assert robot.standing_height_m == pytest.approx(0.1, abs=1e-9)  # read off the model: the config's H
     print(f"\nbody mass {m.body_subtreemass[1]:.3f} kg, H = {robot.standing_height_m} m")
 
 
@@ -49,7 +50,8 @@ def test_spawns_clear_of_every_terrain(robot, roughness_h):
     bot.set_terrain(roughness_h, seed=7)
     bot.reset()
     m, d = bot.model, bot.data
-    assert np.ptp(bot.heights_m) == pytest.approx(roughness_h * bot.standing_height_m)
+    relief = window_relief(bot.heights_m, bot.relief_window) if roughness_h else np.zeros(1)
+    assert np.median(relief) == pytest.approx(roughness_h * bot.standing_height_m)
     assert d.ncon == 0  # nothing touches the ground
     assert not bot.foot_contacts().any()
     geomid = np.array([-1], dtype=np.int32)
@@ -157,4 +159,23 @@ def test_terrain_configs_compose(hydra_conf):
     for name in names:
         assert {key for key in nodes[name] if nodes[name][key] != flat[key]} <= {"terrain_roughness_h"}
     bot = instantiate(nodes["hexapod_rugged_1h"])
-    assert np.ptp(bot.heights_m) == pytest.approx(bot.standing_height_m)
+    assert np.median(window_relief(bot.heights_m, bot.relief_window)) == pytest.approx(bot.standing_height_m)
+
+
+@pytest.mark.parametrize("roughness_h", TERRAINS[1:])
+def test_relief_under_the_footprint_is_the_label(robot, roughness_h):
+    """Roughness xH is the relief the robot meets: peak-to-peak within its footprint along its path, ±15%."""
+    bot = copy.deepcopy(robot)
+    x, y = bot.vertex_xy()
+    along = (x >= bot.start_xy_m[0]) & (x <= bot.start_xy_m[0] + 8.0)  # the walks stay within 8 m
+    path = np.abs(y) <= 0.5  # and within half a metre of the start line
+    reliefs = []
+    for seed in (0, 1, 2, 1000, 1001, 1002):  # training terrains and the cross-evaluation's
+        bot.set_terrain(roughness_h, seed)
+        reliefs.append(window_relief(bot.heights_m, bot.relief_window)[np.ix_(path, along)].ravel())
+    ratio = np.concatenate(reliefs) / (roughness_h * bot.standing_height_m)
+    low, median, high = np.percentile(ratio, [5, 50, 95])
+    assert median == pytest.approx(1.0, abs=0.03)
+    assert low >= 0.85 and high <= 1.15  # 90% of the footprint windows within ±15% of the label
+    window_m = (np.array(bot.relief_window) - 1) * bot.cell_m
+    np.testing.assert_allclose(window_m[::-1], 2 * bot.feet_half_m, atol=bot.cell_m / 2)

@@ -4,9 +4,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from bioswim.robots.terrain import fill_hfield, height_at, rugged_heights
+from bioswim.robots import terrain
+from bioswim.robots.terrain import fill_hfield, height_at, rugged_heights, window_relief
 
 ROWS, COLS, CELL = 41, 61, 0.05
+WINDOW = (9, 10)  # a relief window of 0.4 × 0.45 m, about the hexapod's footprint
 
 WORLD = """
 <mujoco>
@@ -25,9 +27,9 @@ def world(elevation: float = 1.0) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_string(xml)
 
 
-def heights(roughness: float = 0.1, seed: int = 3) -> np.ndarray:
+def heights(relief: float = 0.1, seed: int = 3) -> np.ndarray:
     """The test's terrain (m)."""
-    return rugged_heights(ROWS, COLS, roughness, seed, bump_size_m=0.1, cell_m=CELL)
+    return rugged_heights(ROWS, COLS, relief, seed, bump_size_m=0.1, cell_m=CELL, window=WINDOW)
 
 
 def test_terrain_is_seeded():
@@ -35,19 +37,40 @@ def test_terrain_is_seeded():
     assert np.abs(heights(seed=3) - heights(seed=4)).max() > 0.01
 
 
-def test_roughness_scales_the_terrain_and_zero_is_flat():
-    for roughness in (0.05, 0.1, 0.15):
-        h = heights(roughness)
+def test_relief_scales_the_terrain_and_zero_is_flat():
+    for relief in (0.05, 0.1, 0.15):
+        h = heights(relief)
         assert h.min() == pytest.approx(0.0, abs=1e-12)
-        assert np.ptp(h) == pytest.approx(roughness, rel=1e-9)
+        assert np.median(window_relief(h, WINDOW)) == pytest.approx(relief, rel=1e-9)
     np.testing.assert_allclose(heights(0.15), 3 * heights(0.05), atol=1e-12)
     np.testing.assert_array_equal(heights(0.0), np.zeros((ROWS, COLS)))
+
+
+def test_window_relief_is_the_local_peak_to_peak():
+    h = np.zeros((ROWS, COLS))
+    h[20, 30] = 0.2  # one spike: every window that holds it has relief 0.2, the others 0
+    relief = window_relief(h, (5, 7))
+    assert relief[20, 30] == relief[18, 27] == relief[22, 33] == 0.2
+    assert relief[17, 30] == relief[20, 26] == 0.0
+
+
+def test_equalization_evens_the_relief_across_the_field(monkeypatch):
+    """Every window meets about the same relief: equalized, the window reliefs spread half as wide as bare bumps'."""
+
+    def spread() -> float:
+        ratio = np.concatenate([window_relief(heights(0.1, seed), WINDOW).ravel() for seed in range(6)]) / 0.1
+        low, high = np.percentile(ratio, [5, 95])
+        return high - low
+
+    equalized = spread()
+    monkeypatch.setattr(terrain, "EQUALIZE_PASSES", 0)
+    assert equalized < 0.5 * spread()
 
 
 def test_bumps_are_smooth():
     h = heights(0.1)
     step = max(np.abs(np.diff(h, axis=0)).max(), np.abs(np.diff(h, axis=1)).max())
-    assert step < 0.25 * np.ptp(h)  # neighbouring vertices differ by a small part of the range: no spikes
+    assert step < 0.5 * np.median(window_relief(h, WINDOW))  # no spikes
 
 
 def ground_height(model: mujoco.MjModel, data: mujoco.MjData, x: float, y: float) -> float:

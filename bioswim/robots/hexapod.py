@@ -93,7 +93,6 @@ class Hexapod(BindsViews):
             raise ValueError(f"the legs ({legs_mass:.3g} kg) leave the body {self.body_mass_kg:.3g} kg of {mass_kg} kg")
         femur_stand, tibia_stand = standing_angles(dims, limits_deg)
         self.mass_kg = mass_kg
-        self.standing_height_m = standing_height_m
         self.timestep_s = timestep_s
         self.speed_bound_m_s = speed_bound_m_s
         self.contact_threshold_n = contact_threshold_n
@@ -115,7 +114,9 @@ class Hexapod(BindsViews):
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         self._bind_indices()
-        self.footprint_half_m = self._footprint_half(foot_radius_m, cell_m)
+        self.feet_half_m, self.standing_height_m = self._standing_readouts(foot_radius_m)
+        self.footprint_half_m = self.feet_half_m + cell_m
+        self.relief_window = tuple(int(n) for n in np.round(2 * self.feet_half_m[::-1] / cell_m) + 1)
         self.set_terrain(terrain_roughness_h, terrain_seed)
         self.reset()
 
@@ -132,23 +133,30 @@ class Hexapod(BindsViews):
             raise AssertionError("the touch sensors are expected first in sensordata")
         self.bind_views()
 
-    def _footprint_half(self, foot_radius_m: float, cell_m: float) -> np.ndarray:
-        """Half the feet's rectangle in the standing pose about the body's centre, plus a foot and a cell (m)."""
+    def _standing_readouts(self, foot_radius_m: float) -> tuple[np.ndarray, float]:
+        """Read off the standing pose: half the feet's rectangle, and H above the lowest foot (m).
+
+        The rectangle (x, y) is about the body's centre, a foot's radius included; H is the body centre's height
+        above the feet's lowest point, the unit of the terrains' relief.
+        """
         m = self.model
+        self.data.qpos[:7] = [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0]
         self.data.qpos[7:] = self.standing_pose_rad
         mujoco.mj_kinematics(m, self.data)
-        feet = np.array([self.data.geom_xpos[m.geom(f"{leg}_foot").id][:2] for leg, *_ in LEGS])
-        return np.abs(feet).max(axis=0) + foot_radius_m + cell_m
+        feet = np.array([self.data.geom_xpos[m.geom(f"{leg}_foot").id] for leg, *_ in LEGS])
+        lowest = float(feet[:, 2].min()) - foot_radius_m
+        return np.abs(feet[:, :2]).max(axis=0) + foot_radius_m, 1.0 - lowest
 
     # --- terrain -------------------------------------------------------------------------------------------------
 
     def set_terrain(self, roughness_h: float, seed: int) -> None:
-        """Use a terrain of peak-to-peak `roughness_h` × H from `seed` from the next reset on."""
+        """From the next reset, a terrain from `seed` whose relief under the footprint is `roughness_h` × H."""
         if roughness_h < 0:
             raise ValueError(f"terrain roughness {roughness_h} H must be ≥ 0")
         self.terrain_roughness_h, self.terrain_seed = float(roughness_h), int(seed)
+        relief_m = roughness_h * self.standing_height_m
         self.heights_m = rugged_heights(
-            self._rows, self._cols, roughness_h * self.standing_height_m, seed, self.bump_size_m, self.cell_m
+            self._rows, self._cols, relief_m, seed, self.bump_size_m, self.cell_m, self.relief_window
         )
 
     def vertex_xy(self) -> tuple[np.ndarray, np.ndarray]:

@@ -13,31 +13,49 @@ import math
 
 import mujoco
 import numpy as np
+from scipy import ndimage
 
 MIN_ELEVATION_M = 1e-6  # MuJoCo's elevation scale must stay positive; a flat field gets this (its data all 0)
+EQUALIZE_PASSES = 10  # contrast equalization passes; chosen: more narrow the spread a little, steepen the flanks
 
 
 def rugged_heights(
-    rows: int, cols: int, roughness_m: float, seed: int, bump_size_m: float, cell_m: float
+    rows: int, cols: int, relief_m: float, seed: int, bump_size_m: float, cell_m: float, window: tuple[int, int]
 ) -> np.ndarray:
-    """Smooth random bumps (rows along +y, cols along +x), peak-to-peak `roughness_m`, lowest point 0 (m).
+    """Smooth random bumps (rows along +y, cols along +x) whose relief within any `window` is `relief_m` (m).
 
     White noise from `seed` low-pass filtered by a Gaussian of standard deviation `bump_size_m` (periodic, by FFT),
-    then scaled to span exactly [0, roughness_m]; all zeros (flat) when roughness is 0. Deterministic per seed.
+    then its contrast equalized: divided, `EQUALIZE_PASSES` times, by the local relief (`window_relief`) averaged
+    over a window, so that a hilly stretch and a gentle one become alike; then scaled so that the median
+    relief within a window (rows × cols vertices, the robot's footprint) is `relief_m`; lowest point 0. All zeros
+    (flat) when the relief is 0. Deterministic per seed.
     """
     if rows < 2 or cols < 2:
         raise ValueError(f"a height field needs at least 2 × 2 vertices, got {rows} × {cols}")
-    if roughness_m < 0 or bump_size_m <= 0 or cell_m <= 0:
-        raise ValueError(f"roughness {roughness_m} m must be ≥ 0, bump size {bump_size_m} m and cell {cell_m} m > 0")
-    if roughness_m == 0:
+    if relief_m < 0 or bump_size_m <= 0 or cell_m <= 0:
+        raise ValueError(f"relief {relief_m} m must be ≥ 0, bump size {bump_size_m} m and cell {cell_m} m > 0")
+    if min(window) < 2:
+        raise ValueError(f"a relief window needs at least 2 × 2 vertices, got {window}")
+    if relief_m == 0:
         return np.zeros((rows, cols))
     noise = np.random.default_rng(seed).standard_normal((rows, cols))
     fy = np.fft.fftfreq(rows, d=cell_m)[:, None]  # cycles per metre
     fx = np.fft.rfftfreq(cols, d=cell_m)[None, :]
     gain = np.exp(-2.0 * math.pi**2 * bump_size_m**2 * (fx**2 + fy**2))  # a Gaussian kernel's transfer function
     smooth = np.fft.irfft2(np.fft.rfft2(noise) * gain, s=(rows, cols))
-    span = smooth.max() - smooth.min()
-    return (smooth - smooth.min()) * (roughness_m / span)
+    smooth /= smooth.std()
+    for _ in range(EQUALIZE_PASSES):
+        smooth /= ndimage.uniform_filter(window_relief(smooth, window), size=window, mode="wrap")
+    smooth *= relief_m / float(np.median(window_relief(smooth, window)))
+    return smooth - smooth.min()
+
+
+def window_relief(heights_m: np.ndarray, window: tuple[int, int]) -> np.ndarray:
+    """Peak-to-peak height within the window (rows × cols vertices) centred on each vertex; periodic edges (m)."""
+    size = tuple(int(n) for n in window)
+    return ndimage.maximum_filter(heights_m, size=size, mode="wrap") - ndimage.minimum_filter(
+        heights_m, size=size, mode="wrap"
+    )
 
 
 def fill_hfield(model: mujoco.MjModel, hfield_id: int, heights_m: np.ndarray) -> None:

@@ -32,9 +32,9 @@ arena_length_m: 10.0  # the hfield's extent along x (the paper's runs reach 6.75
 arena_width_m: 4.0  # the hfield's extent along y; chosen
 cell_m: 0.05  # the hfield's vertex spacing; chosen
 hfield_base_m: 0.1  # depth of the solid under the hfield's zero; chosen
-terrain_roughness_h: 0.0  # terrain peak-to-peak height in units of H: 0 is the paper's flat terrain
+terrain_roughness_h: 0.0  # relief under the robot (peak-to-peak within its feet's rectangle) in units of H: 0 is the paper's flat terrain
 terrain_seed: 0  # seed of the terrain's random bumps; chosen
-bump_size_m: 0.1  # the bumps' Gaussian smoothing length (bumps ≈ 3× as wide); chosen
+bump_size_m: 0.1  # the bumps' Gaussian smoothing length (bumps ≈ 3× as wide: leg-scale features); chosen
 start_margin_m: 0.5  # the spawn point's distance from the arena's −x edge; chosen
 spawn_clearance_m: 0.01  # the feet's height above the highest terrain under them at spawn; chosen
 timestep_s: 0.005  # physics step, implicitfast (REFERENCE's prototype); chosen

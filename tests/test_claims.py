@@ -270,6 +270,26 @@ def test_downward_compatible(flat, rugged, verdict):
     assert claims_sweeps.downward_compatible(frame, "d", "tr", "ev", 0.85).verdict == verdict
 
 
+def walk_rows(distances: dict[float, list[float]]) -> pd.DataFrame:
+    """One run's episodes: distances[roughness] = one distance per terrain seed."""
+    rows = [{"ev": h, "d": d, "run": "seed=0"} for h, walks in distances.items() for d in walks]
+    return runs(rows)
+
+
+@pytest.mark.parametrize(
+    ("distances", "verdict"),
+    [
+        ({0.0: [3.8, 3.7, 3.9], 0.5: [3.0, 3.1, 2.9], 1.0: [1.5, 1.7, 1.6]}, HOLDS),
+        ({0.0: [3.8, 3.7, 3.9], 0.5: [4.5, 4.4, 4.6], 1.0: [1.5, 1.7, 1.6]}, FAILS),  # rises at one step
+        ({0.0: [3.8, 2.0, 5.0], 0.5: [3.6, 4.8, 2.2], 1.0: [1.5, 1.7, 1.6]}, INCONCLUSIVE),
+        ({0.0: [3.0, 3.0, 3.0], 0.5: [3.0, 3.0, 3.0]}, FAILS),  # the edge: a tie does not fall
+        ({0.0: [3.0, 3.1, 2.9]}, INCONCLUSIVE),  # one level: no step to judge
+    ],
+)
+def test_falls_along(distances, verdict):
+    assert claims_sweeps.falls_along(walk_rows(distances), "d", "ev").verdict == verdict
+
+
 def test_values_are_measured_beside_the_paper_without_a_verdict():
     from bioswim.analysis import values
 

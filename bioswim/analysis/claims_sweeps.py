@@ -216,3 +216,25 @@ def downward_compatible(
             intervals[f"{trained}={policy:g}"] = ratio_interval(harder, reference)
     expected = f"on {evaluated}={easiest:g}, {value} of each {trained} > {easiest:g} / that of {trained}={easiest:g}"
     return judged(expected, f"ratio of {value}", ">=", fraction, intervals, False, runs_in(table))
+
+
+def falls_along(summary: pd.DataFrame, value: str, over: str, where: dict[str, Any] | None = None) -> ClaimResult:
+    """The value falls at every step of `over`: at each swept value, its mean is below the previous one's.
+
+    Per step, a difference of means over the rows (runs, or a run's episodes) at the two values, > 0.
+    """
+    rows = ok_runs(select_rows(summary, where))
+    if value not in rows or over not in rows:
+        raise KeyError(value if value not in rows else over)
+    levels = sorted(rows[over].dropna().unique())
+    measured, verdicts = {}, []
+    for lower, higher in itertools.pairwise(levels):
+        before = rows.loc[np.isclose(rows[over], lower), value].to_numpy(dtype=float)
+        after = rows.loc[np.isclose(rows[over], higher), value].to_numpy(dtype=float)
+        step = difference_interval(before, after)
+        verdicts.append(decide(step, ">", 0.0))
+        measured[f"{over}={lower:g} → {higher:g}"] = {**step.as_dict(), "verdict": verdicts[-1]}
+    expected = f"{value} falls at every step of {over}{selection_text(where)}"
+    verdict = combine(verdicts) if verdicts else INCONCLUSIVE
+    measured = measured or "fewer than two values"
+    return ClaimResult(expected, measured, verdict, "previous − next > 0", "difference of means", runs_in(rows))

@@ -81,6 +81,10 @@ class TerrainWalk(gym.Env):
         info = {"legs_lifted": lifted, "x_m": x}
         return observation, float(reward), robot.is_flipped(), self._count >= self.episode_steps, info
 
+    def joint_angles_in(self, observation: np.ndarray) -> np.ndarray:
+        """The 18 joint angles (rad, `JOINTS` order) within an observation of this task."""
+        return observation[7 : 7 + self.robot.joint_count]
+
     def _observation(self) -> np.ndarray:
         robot, out = self.robot, np.empty(self.observation_space.shape, dtype=np.float32)
         joints = robot.joint_count

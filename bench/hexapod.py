@@ -1,19 +1,36 @@
-"""The hexapod (issue 7): terrain_walk env steps/s against raw mj_step(nstep) on the same model, in one process.
+"""The hexapod (issues 7 and 21): the env against raw mj_step, and PPO's env steps/s against SB3's defaults.
 
-Target: env step ≥ 85% of the raw `mujoco.mj_step(model, data, nstep=frame_skip)` rate. The two are timed in
-alternating chunks, so that both see the same load on a shared machine.
+Targets: env step ≥ 85% of the raw `mujoco.mj_step(model, data, nstep=frame_skip)` rate (issue 7), timed in
+alternating chunks so that both see the same load; PPO with `algo=ppo_hexapod` ≥ 4× the env steps/s of SB3's
+PPO with its defaults (`algo=ppo`: one env, minibatch 64, 10 epochs) on the same flat-ground walk (issue 21),
+both trained in this one process. The levers are added one at a time, each line's gain over the one before
+being its share: 16 envs (one policy call for all), minibatches of 512, the envs stepped in 2 threads, and
+observation and reward normalization with the zoo's narrower first exploration. `python bench/hexapod.py ppo`
+measures only PPO.
 """
 
 from __future__ import annotations
 
+import sys
 import time
 
 import mujoco
 import numpy as np
 
-from bioswim.entries import make_robot, make_task
+from bioswim.entries import make_algo, make_robot, make_task
 
 CHUNKS, CALLS = 20, 100
+PPO_STEPS = {"defaults": 16_384, "levers": 49_152}  # env steps each PPO is trained for (about 30 s each here)
+LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=ppo) to algo=ppo_hexapod
+    "SB3's defaults (algo=ppo)": ("ppo", {}),
+    "+ 16 envs": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256}}),
+    "+ minibatch 512": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256, "batch_size": 512}}),
+    "+ 2 env threads": (
+        "ppo_hexapod",
+        {"normalize_observations": False, "normalize_rewards": False, "policy_kwargs": None},
+    ),
+    "+ normalization, log_std_init −1 (algo=ppo_hexapod)": ("ppo_hexapod", {}),
+}
 
 
 def rates(roughness_h: float) -> tuple[float, float]:
@@ -39,12 +56,38 @@ def rates(roughness_h: float) -> tuple[float, float]:
     return CHUNKS * CALLS / raw, CHUNKS * CALLS / env
 
 
+def ppo_rate(algo_name: str, overrides: dict, steps: int) -> float:
+    """Env steps/s of `SB3Learner.build`'s PPO learning `steps` env steps on the flat-ground walk."""
+    task = make_task("terrain_walk", make_robot("hexapod"))
+    algo = make_algo(algo_name, profile="full", progress_bar=False, **overrides)
+    model = algo.build(task, seed=0)
+    start = time.perf_counter()
+    model.learn(steps)
+    rate = model.num_timesteps / (time.perf_counter() - start)
+    model.get_env().close()
+    return rate
+
+
+def ppo_levers() -> None:
+    """Each lever's env steps/s and its gain, then the whole ratio against the defaults."""
+    rates_per_lever = []
+    for label, (algo_name, overrides) in LEVERS.items():
+        steps = PPO_STEPS["levers" if rates_per_lever else "defaults"]
+        rates_per_lever.append(ppo_rate(algo_name, overrides, steps))
+        gain = rates_per_lever[-1] / rates_per_lever[-2] if len(rates_per_lever) > 1 else 1.0
+        print(f"PPO {label}: {rates_per_lever[-1]:.0f} env steps/s (×{gain:.2f} over the line above)", flush=True)
+    ratio = rates_per_lever[-1] / rates_per_lever[0]
+    print(f"PPO algo=ppo_hexapod against SB3's defaults: ×{ratio:.2f}  (target ≥ 4; ≥ 4,000 env steps/s)")
+
+
 def main() -> None:
-    """Print the rates and their ratio on flat ground and on the roughest terrain."""
-    for roughness in (0.0, 1.5):
-        raw, env = rates(roughness)
-        print(f"terrain {roughness:g}H: raw mj_step(nstep=4) {raw:.0f}/s, TerrainWalk.step {env:.0f}/s: "
-              f"{env / raw:.2f}  (target ≥ 0.85)")  # fmt: skip
+    """Print the env's rates on flat and the roughest ground, then PPO's levers (or only PPO with `ppo`)."""
+    if sys.argv[1:] != ["ppo"]:
+        for roughness in (0.0, 1.5):
+            raw, env = rates(roughness)
+            print(f"terrain {roughness:g}H: raw mj_step(nstep=4) {raw:.0f}/s, TerrainWalk.step {env:.0f}/s: "
+                  f"{env / raw:.2f}  (target ≥ 0.85)")  # fmt: skip
+    ppo_levers()
 
 
 if __name__ == "__main__":

@@ -6,32 +6,34 @@
 paper: 002_c1c7387fa6a9a991.txt
 figure: Table 1
 description: PPO gaits on four terrains and the policy × terrain distance table
-runtime: 20 runs of 200k env steps, about 50 minutes with hydra/launcher=joblib (≈ 5 minutes a run, 2 at a time)
+runtime: 12 runs of 1M env steps, one at a time (each steps 16 envs in 2 threads), about 6 minutes a run here
 robot: hexapod
 task: terrain_walk
-algo: ppo
+algo: ppo_hexapod
 evaluate: terrains
 summary_rows: cross_eval
 overrides:
-  algo.total_steps: 200000  # chosen: the paper gives no budget; sized for a 2-core machine (the cluster profile: 2M)
-  algo.eval_every_steps: 20000  # evaluate the deterministic policy every this many env steps
+  algo.total_steps: 1000000  # chosen: the paper gives no budget; the order at which π_flat nears its 6.75 m here
+  algo.eval_every_steps: 50000  # evaluate the deterministic policy every this many env steps
 sweep:
   robot: [hexapod, hexapod_rugged_0_5h, hexapod_rugged_1h, hexapod_rugged_1_5h]
-seeds: [0, 1, 2, 3, 4]  # 5 training seeds: a bootstrap interval over them
+seeds: [0, 1, 2]  # 3 training seeds a terrain (a t-interval over them): what 3 hours here allow; cluster: 5
 profiles:
   smoke:
-    description: 2 terrains, 1024 training steps, 50-step walks, one terrain seed
+    description: 2 terrains, 1024 training steps on 2 envs, 50-step walks, one terrain seed
     sweep:
       robot: [hexapod, hexapod_rugged_1_5h]
     overrides:
       task.episode_steps: 50
       algo.total_steps: 1024
       algo.eval_every_steps: 512
-      algo.hyperparameters.n_steps: 512
+      algo.n_envs: 2
+      algo.hyperparameters.n_steps: 256
+      algo.hyperparameters.batch_size: 256
       evaluate.episodes: 1
   cluster:
-    description: the paper-scale budget (2M env steps a terrain, 3 seeds) for a Slurm or Ray launcher
-    seeds: [0, 1, 2]
+    description: the paper-scale budget (2M env steps a terrain, 5 seeds) for a Slurm or Ray launcher
+    seeds: [0, 1, 2, 3, 4]
     overrides:
       algo.total_steps: 2000000
       algo.eval_every_steps: 100000
@@ -47,17 +49,16 @@ claims:
       trained: train_roughness_h
       evaluated: eval_roughness_h
   - id: downward_compatible
-    text: On flat ground every rugged-trained policy covers ≥ 85% of the flat-trained policy's distance
+    text: On flat ground every rugged-trained policy covers ≥ 90% of the flat-trained policy's distance
     paper: performed competently, though not optimally, on flatter ground
     paper_value: on flat ground 0.96 (π_0.5H), 0.90 (π_1H), 0.93 (π_1.5H) × π_flat's 6.75 m
     figure: Table 1
-    tolerance: {value: 0.05, reason: "the table's smallest ratio on flat ground (0.90) less the ≈ 3-5% that the table's own diagonal margins resolve"}
     check:
       _target_: bioswim.analysis.claims_sweeps.downward_compatible
       value: distance_m
       trained: train_roughness_h
       evaluated: eval_roughness_h
-      fraction: 0.85
+      fraction: 0.90  # the table's smallest ratio on flat ground, no tolerance
 figures:
   - file: cross_eval.png
     caption: Mean distance (m) of each policy (columns, trained on roughness × H) on each terrain (rows)

@@ -17,6 +17,7 @@ from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import run_episode
 from bioswim.learn.callbacks import CheckpointEvery, PeriodicEvaluation, TrainingRecord
 from bioswim.learn.checkpoint import Checkpoint
+from bioswim.learn.threaded_vec_env import ThreadedVecEnv
 from bioswim.learn.vec_env import BatchedVecEnv
 
 PositiveInt = Annotated[int, Field(gt=0)]
@@ -37,6 +38,7 @@ class SB3Learner:
         total_steps: PositiveInt,
         eval_every_steps: PositiveInt,
         n_envs: PositiveInt,
+        env_threads: PositiveInt,
         hyperparameters: dict[str, Any] | None,
         policy_kwargs: dict[str, Any] | None,
         torch_threads: PositiveInt,
@@ -51,6 +53,7 @@ class SB3Learner:
         self.total_steps = total_steps
         self.eval_every_steps = eval_every_steps
         self.n_envs = n_envs
+        self.env_threads = env_threads
         self.hyperparameters = dict(hyperparameters or {})
         if isinstance(self.hyperparameters.get("train_freq"), list):  # YAML's [1, episode]: SB3 wants a tuple
             self.hyperparameters["train_freq"] = tuple(self.hyperparameters["train_freq"])
@@ -82,7 +85,8 @@ class SB3Learner:
         """The SB3 model on n_envs copies of the task.
 
         The copies run as one batched env when the task has a batched path and n_envs > 1 (for one env the
-        task's scalar step is faster), else as SB3's DummyVecEnv of Monitored copies.
+        task's scalar step is faster), else as SB3's DummyVecEnv of Monitored copies, stepped in `env_threads`
+        threads (`ThreadedVecEnv`: a MuJoCo task's physics runs outside the GIL).
         """
         import torch
         from stable_baselines3.common.monitor import Monitor
@@ -92,7 +96,8 @@ class SB3Learner:
         if batched is not None:
             env = BatchedVecEnv(batched)
         else:
-            env = DummyVecEnv([lambda: Monitor(copy.deepcopy(task)) for _ in range(self.n_envs)])
+            copies = [lambda: Monitor(copy.deepcopy(task)) for _ in range(self.n_envs)]
+            env = ThreadedVecEnv(copies, self.env_threads) if self.env_threads > 1 else DummyVecEnv(copies)
         if self.normalize_observations or self.normalize_rewards:
             gamma = self.hyperparameters.get("gamma", 0.99)
             env = VecNormalize(

@@ -1,0 +1,27 @@
+# PPO (Stable-Baselines3, as it is) for the hexapod's 18-joint gait (seed 002, Table 1): many envs stepped together
+# in threads, observations and rewards normalized, fewer and larger minibatches, a narrower first exploration.
+# rl-baselines3-zoo's tuned PPO for AntBulletEnv-v0 (hyperparams/ppo.yml, `&pybullet-defaults`) gives normalize,
+# n_envs, gae_lambda and log_std_init; minibatch and epochs are bioswim's, for speed (bench/hexapod.py measures
+# the levers against SB3's defaults).
+defaults:
+  - ppo
+  - _self_
+
+total_steps: 200000  # env-step budget; the study sets its own
+n_envs: 16  # envs collecting each rollout (zoo: 16)
+env_threads: 2  # threads stepping them, one per core of a 2-core machine; chosen
+normalize_observations: true  # VecNormalize on observations (zoo: normalize: true)
+normalize_rewards: true  # VecNormalize on rewards (zoo: normalize: true)
+policy_kwargs:
+  log_std_init: -1.0  # the actions' first standard deviation e^−1 ≈ 0.37 of their range (zoo: −1), not SB3's 1
+hyperparameters:
+  learning_rate: 3.0e-4  # Adam step size (SB3's default; the zoo's 3e-5 goes with its 128-sample minibatches)
+  n_steps: 256  # env steps per env before each update: 4,096 a rollout; chosen (zoo: 512)
+  batch_size: 512  # minibatch size: 8 a rollout; chosen (zoo: 128; SB3: 64), the lever of the speed-up
+  n_epochs: 10  # passes over each rollout (SB3: 10; zoo: 20)
+  gamma: 0.99  # discount factor (zoo: 0.99)
+  gae_lambda: 0.9  # GAE bias/variance trade-off (zoo: 0.9)
+  clip_range: 0.2  # PPO's policy-ratio clip (SB3's default)
+  ent_coef: 0.0  # entropy bonus (zoo: 0.0)
+  vf_coef: 0.5  # value-loss weight (zoo: 0.5)
+  max_grad_norm: 0.5  # gradient clipping (zoo: 0.5)

@@ -1,0 +1,52 @@
+"""ThreadedVecEnv: SB3's DummyVecEnv stepped in threads gives DummyVecEnv's transitions, resets included."""
+
+import copy
+
+import numpy as np
+import pytest
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv
+
+from bioswim.entries import make_robot, make_task
+from bioswim.learn.threaded_vec_env import ThreadedVecEnv
+
+
+def copies(n: int) -> list:
+    """Factories of n copies of a short hexapod walk (episodes of 7 steps, so resets happen within the test)."""
+    task = make_task("terrain_walk", make_robot("hexapod"), episode_steps=7)
+    return [lambda: Monitor(copy.deepcopy(task)) for _ in range(n)]
+
+
+@pytest.mark.parametrize("threads", [2, 3])
+def test_threaded_steps_match_dummy_vec_env(threads):
+    serial, threaded = DummyVecEnv(copies(5)), ThreadedVecEnv(copies(5), threads)
+    serial.seed(3)
+    threaded.seed(3)
+    np.testing.assert_array_equal(serial.reset(), threaded.reset())
+    actions = np.random.default_rng(0).uniform(-1, 1, size=(16, 5, 18)).astype(np.float32)
+    for action in actions:
+        (obs_a, rew_a, done_a, info_a), (obs_b, rew_b, done_b, info_b) = serial.step(action), threaded.step(action)
+        np.testing.assert_array_equal(obs_a, obs_b)
+        np.testing.assert_array_equal(rew_a, rew_b)
+        np.testing.assert_array_equal(done_a, done_b)
+        for a, b in zip(info_a, info_b, strict=True):
+            assert a.keys() == b.keys()
+            if "terminal_observation" in a:
+                np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
+    for serial_env, threaded_env in zip(serial.envs, threaded.envs, strict=True):  # 16 steps: 2 episodes of 7
+        assert serial_env.get_episode_rewards() == threaded_env.get_episode_rewards()
+        assert len(threaded_env.get_episode_rewards()) == 2
+    threaded.close()
+
+
+def test_an_env_error_reaches_the_caller():
+    env = ThreadedVecEnv(copies(2), 2)
+    env.reset()
+    with pytest.raises(ValueError):
+        env.step(np.zeros((2, 3), dtype=np.float32))  # the wrong action shape fails inside a thread
+    env.close()
+
+
+def test_threads_must_be_positive():
+    with pytest.raises(ValueError, match="threads"):
+        ThreadedVecEnv(copies(1), 0)

@@ -1,16 +1,17 @@
 # Seed 002, in water: the hexapod follows a sigmoid path in the horizontal plane with LOS guidance (circle of
 # acceptance R = 0.13 m) and PID on yaw and surge, depth held. The paper: tracking errors 0.030 / 0.110 /
-# 0.060 m and heading errors 4.2° / 3.4° / 3.7° at A (1.00, 0.13), B (1.50, 0.89), C (1.80, 1.22).
+# 0.060 m and heading errors 4.2° / 3.4° / 3.7° at A (1.00, 0.13), B (1.50, 0.89), C (1.80, 1.22). The robot
+# swims in a pool's disturbances (hexapod_water_pool.yaml: a slow current, the strokes' thrust pulse, a noisy
+# yaw-rate sensor), the current's direction drawn per seed: the seeds differ by it and by the sensor's noise.
 paper: 002_c1c7387fa6a9a991.txt
 figure: Fig. 9, Table 2
 description: LOS guidance and PID along the sigmoid path, errors at A, B and C beside the paper's
-runtime: about 3 s for the whole process (the mission itself 0.06 s)
-robot: hexapod_water
+runtime: about 5 s for the whole process (each mission about 0.1 s)
+robot: hexapod_water_pool
 task: underwater_mission
 algo: los_pid_path
 summary_rows: points
-seeds: [0]
-deterministic: the model, LOS guidance and the PIDs have no randomness, so every seed gives the same result
+seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]  # the current's direction and the sensor's noise per seed; the IQM over 10
 profiles:
   smoke:
     description: the same mission (it takes well under a second)

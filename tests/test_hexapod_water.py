@@ -118,3 +118,54 @@ def test_config_file_validates_and_builds_the_default_robot():
     lines = (CONF_DIR / "robot" / "hexapod_water.yaml").read_text().splitlines()
     keyed = [line for line in lines if line and not line.startswith(("#", "_target_"))]
     assert all("  # " in line for line in keyed)  # every key says where its value comes from
+
+
+def test_with_no_thrust_the_body_drifts_with_the_current():
+    """The damping acts on the velocity through the water: at rest in it, the body moves over ground at V_c."""
+    current = 0.02 * np.array([math.cos(math.radians(-30.0)), math.sin(math.radians(-30.0))])
+    robot = make_robot("hexapod_water_pool", net_buoyancy_n=0.0, current_speed_m_s=0.02, current_heading_deg=-30.0)
+    robot.reset(pose=(0.0, 0.0, 0.5, 0.7))  # heading 0.7 rad: the current is seen obliquely in the body frame
+    robot.step(np.zeros(4), 6000)  # 60 s: many damping time constants
+    start = robot.position()
+    robot.step(np.zeros(4), 100)
+    np.testing.assert_allclose((robot.position() - start) / 1.0, current, atol=1e-4)
+    assert robot.heading() == pytest.approx(0.7, abs=1e-9)  # a uniform current turns nothing
+
+
+def test_the_thrust_pulse_averages_to_the_command():
+    """Over whole stroke cycles the pulsing thrust gives the still-thrust run's mean force: the same impulse."""
+    names = [f"quadratic_damping_{axis}_n_s2_m2" for axis in ("surge", "sway", "heave")]
+    undamped = {name: 0.0 for name in names} | {"linear_damping_surge_n_s_m": 0.0, "net_buoyancy_n": 0.0}
+    momentum = []
+    for ripple in (0.0, 0.5):
+        robot = make_robot("hexapod_water", **undamped, thrust_ripple_fraction=ripple, paddle_frequency_hz=2.0)
+        robot.reset(pose=(0.0, 0.0, 0.5, 0.0))
+        robot.step(np.array([0.2, 0.0, 0.0, 0.0]), 200)  # 2 s: four whole cycles at 2 Hz
+        momentum.append(robot.body_velocity()[0] * robot.mass_matrix[0])
+    assert momentum[0] == pytest.approx(0.2 * 2.0, rel=1e-9)  # no damping: impulse = force × time
+    assert momentum[1] == pytest.approx(momentum[0], rel=1e-3)
+
+
+def test_the_yaw_rate_sensor_is_noisy_around_the_true_rate_and_seeded():
+    robot = make_robot("hexapod_water_pool")
+    robot.reset(np.random.default_rng(4), pose=(0.0, 0.0, 0.5, 0.0))
+    robot.set_body_velocity(np.array([0.0, 0.0, 0.0, 0.3]))
+    readings = np.array([robot.measured_yaw_rate() for _ in range(4000)])
+    assert readings.mean() == pytest.approx(0.3, abs=3 * robot.yaw_rate_noise_rad_s / math.sqrt(4000))
+    assert readings.std() == pytest.approx(robot.yaw_rate_noise_rad_s, rel=0.05)
+    robot.reset(np.random.default_rng(4), pose=(0.0, 0.0, 0.5, 0.0))
+    robot.set_body_velocity(np.array([0.0, 0.0, 0.0, 0.3]))
+    assert robot.measured_yaw_rate() == readings[0]
+    still = make_robot("hexapod_water")  # the default sensor is ideal
+    still.set_body_velocity(np.array([0.0, 0.0, 0.0, 0.3]))
+    assert still.measured_yaw_rate() == 0.3
+
+
+def test_an_open_current_heading_is_drawn_per_seed():
+    robot = make_robot("hexapod_water_pool")
+    headings = []
+    for seed in (0, 1, 0):
+        robot.reset(np.random.default_rng(seed))
+        headings.append(math.atan2(robot.current_m_s[1], robot.current_m_s[0]))
+        assert math.hypot(*robot.current_m_s) == pytest.approx(robot.current_speed_m_s)
+    assert headings[0] == headings[2] != headings[1]

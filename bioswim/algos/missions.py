@@ -51,8 +51,8 @@ class PathMission:
 
     def execute(self, task, seed: int, run_dir: Path) -> tuple[dict[str, Any], dict[str, dict[str, np.ndarray]]]:
         """Fly the path: the trajectory, the path, and one row per point with its errors and the paper's."""
-        del seed, run_dir  # deterministic, and nothing to save beyond the tables
-        series = self.pilot.run(task.robot, task.duration_s)
+        del run_dir  # nothing to save beyond the tables
+        series = self.pilot.run(task.robot, task.duration_s, seed=seed)
         finished = bool(np.asarray(series.pop("finished")).reshape(-1)[-1])  # a flag, not a time series
         errors = point_errors(series)
         points = {

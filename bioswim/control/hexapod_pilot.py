@@ -5,8 +5,8 @@ controller), hold the thrust between samples and return the time series of a mis
 the robot. The gains are chosen from the default robot's inertia and damping (not fitted to the paper's numbers):
 
 - yaw: moment = PID on ψ_e = wrap(ψ_LOS − ψ) with the measured yaw rate as the derivative; kp 0.1 N·m/rad and
-  kd 0.08 N·m·s/rad give a closed loop near 1.5 rad/s, critically damped, for I_z − N_ṙ = 0.04 kg·m².
-- surge: force = PID on u_d − u, kp 3 N·s/m (a 1 s time constant for m − X_u̇ = 3 kg), ki 1.5 N/m for the drag.
+  kd 0.08 N·m·s/rad give a closed loop near 1.4 rad/s, damping ratio ≈ 0.7 with N_r, for I_z − N_ṙ = 0.05 kg·m².
+- surge: force = PID on u_d − u, kp 3 N·s/m (a 1.2 s time constant for m − X_u̇ = 3.6 kg), ki 1.5 N/m for the drag.
 - depth: heave force = PID on z_d − z, kp 4 N/m, kd 4 N·s/m (damping), ki 0.5 N/(m·s) for the buoyancy offset.
 """
 
@@ -55,10 +55,17 @@ class PathPilot:
         return float(first[0]), float(first[1]), self.hold_depth_m, math.atan2(d[1], d[0])
 
     def run(
-        self, robot: HexapodWater, duration_s: float, pose: tuple[float, float, float, float] | None = None
+        self,
+        robot: HexapodWater,
+        duration_s: float,
+        pose: tuple[float, float, float, float] | None = None,
+        seed: int = 0,
     ) -> dict[str, np.ndarray]:
-        """Reset the robot at pose (default `start_pose`) and fly the path until it is finished or time is up."""
-        robot.reset(pose=self.start_pose() if pose is None else pose)
+        """Reset the robot at pose (default `start_pose`) and fly the path until it is finished or time is up.
+
+        The yaw PID's derivative is the robot's yaw-rate sensor, whose noise the seed draws.
+        """
+        robot.reset(np.random.default_rng(seed), pose=self.start_pose() if pose is None else pose)
         self.guidance.reset()
         dt = self.control_period_s
         nstep = _nstep(robot, dt)
@@ -77,7 +84,7 @@ class PathPilot:
                     surge.update(self.speed_m_s, nu[0]),
                     0.0,
                     depth.update(self.hold_depth_m, eta[2], measurement_rate=nu[2]),
-                    yaw.update(psi_los, eta[3], measurement_rate=nu[3]),
+                    yaw.update(psi_los, eta[3], measurement_rate=robot.measured_yaw_rate()),
                 ]
             )
             rows.append([robot.time_s(), *eta, *nu, psi_los, self.guidance.active_index, *tau])

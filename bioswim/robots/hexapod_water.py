@@ -54,6 +54,11 @@ class HexapodWater:
         thrust_limit_heave_n: Positive,
         thrust_limit_yaw_n_m: Positive,
         net_buoyancy_n: float,
+        current_speed_m_s: Annotated[float, Field(ge=0, le=1)],
+        current_heading_deg: Annotated[float, Field(ge=-360, le=360)] | None,
+        thrust_ripple_fraction: Annotated[float, Field(ge=0, le=1)],
+        paddle_frequency_hz: Annotated[float, Field(gt=0, le=20)],
+        yaw_rate_noise_rad_s: Annotated[float, Field(ge=0, le=10)],
         timestep_s: Annotated[float, Field(gt=0, le=0.1)],
         speed_bound_m_s: Positive,
     ) -> None:
@@ -85,6 +90,11 @@ class HexapodWater:
             [thrust_limit_surge_n, thrust_limit_sway_n, thrust_limit_heave_n, thrust_limit_yaw_n_m]
         )
         self.net_buoyancy_n = net_buoyancy_n
+        self.current_speed_m_s = current_speed_m_s
+        self.current_heading_rad = None if current_heading_deg is None else math.radians(current_heading_deg)
+        self.thrust_ripple_fraction = thrust_ripple_fraction
+        self.paddle_frequency_hz = paddle_frequency_hz
+        self.yaw_rate_noise_rad_s = yaw_rate_noise_rad_s
         self.timestep_s = timestep_s
         self.speed_bound_m_s = speed_bound_m_s
         self._m = tuple(float(x) for x in self.mass_matrix)
@@ -95,8 +105,16 @@ class HexapodWater:
     def reset(
         self, rng: np.random.Generator | None = None, pose: tuple[float, float, float, float] | None = None
     ) -> None:
-        """Put the robot at rest at pose η = (x, y, z, ψ) (default the origin at the surface; no randomness)."""
-        del rng
+        """Put the robot at rest at pose η = (x, y, z, ψ) (default the origin at the surface).
+
+        `rng` (the mission's seed; none given: seed 0) draws the current's heading when the config leaves it
+        open, then the yaw-rate sensor's noise.
+        """
+        self._rng = rng if rng is not None else np.random.default_rng(0)
+        heading = self.current_heading_rad
+        if heading is None:
+            heading = float(self._rng.uniform(-math.pi, math.pi))
+        self.current_m_s = (self.current_speed_m_s * math.cos(heading), self.current_speed_m_s * math.sin(heading))
         x, y, z, psi = (0.0, 0.0, 0.0, 0.0) if pose is None else (float(p) for p in pose)
         self._state = [x, y, max(z, 0.0), wrap_to_pi(psi), 0.0, 0.0, 0.0, 0.0]
         self._time = 0.0
@@ -107,28 +125,39 @@ class HexapodWater:
         self._state[4:] = [float(x) for x in np.asarray(nu, dtype=float).reshape(4)]
 
     def _derivative(self, s: list[float], tau: tuple[float, float, float, float]) -> list[float]:
-        """Time derivative of the state [x, y, z, ψ, u, v, w, r] under the held thrust τ."""
+        """Time derivative of the state [x, y, z, ψ, u, v, w, r] under the held thrust τ.
+
+        ν = [u, v, w, r] is the velocity through the water; over ground the body also moves with the current.
+        """
         _, _, _, psi, u, v, w, r = s
         m11, m22, m33, m44 = self._m
         dl, dq = self._dl, self._dq
         c, sn = math.cos(psi), math.sin(psi)
+        cx, cy = self.current_m_s
         du = (tau[0] + m22 * v * r - (dl[0] + dq[0] * abs(u)) * u) / m11
         dv = (tau[1] - m11 * u * r - (dl[1] + dq[1] * abs(v)) * v) / m22
         dw = (tau[2] - self.net_buoyancy_n - (dl[2] + dq[2] * abs(w)) * w) / m33
         dr = (tau[3] - (m22 - m11) * u * v - (dl[3] + dq[3] * abs(r)) * r) / m44
-        return [u * c - v * sn, u * sn + v * c, w, r, du, dv, dw, dr]
+        return [u * c - v * sn + cx, u * sn + v * c + cy, w, r, du, dv, dw, dr]
 
     def step(self, thrust: np.ndarray, nstep: int = 1) -> None:
-        """Hold the thrust τ = [X, Y, Z, N] (clipped to the limits) for nstep RK4 steps."""
+        """Hold the thrust τ = [X, Y, Z, N] (clipped to the limits) for nstep RK4 steps.
+
+        The paddling strokes make it pulse: each step applies τ (1 + ripple sin 2π f_paddle t), whose mean over a
+        stroke cycle is τ.
+        """
         tau_array = np.clip(np.asarray(thrust, dtype=float).reshape(4), -self.thrust_limit, self.thrust_limit)
-        tau = tuple(float(x) for x in tau_array)
-        if not all(math.isfinite(x) for x in tau):
-            raise Diverged(f"thrust {tau!r} is not finite")
-        self._thrust = tau
+        held = tuple(float(x) for x in tau_array)
+        if not all(math.isfinite(x) for x in held):
+            raise Diverged(f"thrust {held!r} is not finite")
+        self._thrust = held
         h = self.timestep_s
         s = self._state
         f = self._derivative
+        omega, ripple = 2.0 * math.pi * self.paddle_frequency_hz, self.thrust_ripple_fraction
         for _ in range(nstep):
+            pulse = 1.0 + ripple * math.sin(omega * self._time)
+            tau = tuple(x * pulse for x in held)
             k1 = f(s, tau)
             k2 = f([a + 0.5 * h * b for a, b in zip(s, k1, strict=True)], tau)
             k3 = f([a + 0.5 * h * b for a, b in zip(s, k2, strict=True)], tau)
@@ -165,11 +194,16 @@ class HexapodWater:
         return np.array(self._state[0:4])
 
     def body_velocity(self) -> np.ndarray:
-        """Body velocity ν = [u, v, w, r] (m/s, m/s, m/s, rad/s)."""
+        """Body velocity through the water ν = [u, v, w, r] (m/s, m/s, m/s, rad/s); over ground in still water."""
         return np.array(self._state[4:8])
 
+    def measured_yaw_rate(self) -> float:
+        """The yaw-rate sensor's reading: r plus Gaussian noise of `yaw_rate_noise_rad_s` (rad/s)."""
+        noise = self._rng.normal(0.0, self.yaw_rate_noise_rad_s) if self.yaw_rate_noise_rad_s else 0.0
+        return self._state[7] + noise
+
     def applied_thrust(self) -> np.ndarray:
-        """The clipped thrust τ held over the last step (N, N, N, N·m)."""
+        """The clipped thrust τ commanded over the last step, before its ripple (N, N, N, N·m)."""
         return np.array(self._thrust)
 
     def time_s(self) -> float:

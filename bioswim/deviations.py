@@ -16,9 +16,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from bioswim.config import CONF_DIR
+from bioswim.files import read_text, read_yaml
 
 TAGS = ("changed from the paper", "fitted", "chosen")  # in the order the report lists them
 # what every robot and task value's comment names as its source: these tags, the paper, or physics
@@ -42,7 +41,7 @@ class Deviation:
 def entry_values(path: Path) -> list[tuple[str, str, str]]:
     """(dotted key, value as written, comment) for every scalar value of a config entry file."""
     found, parents = [], []  # parents: (indent, key) of the mappings the current line is inside
-    for line in path.read_text().splitlines():
+    for line in read_text(path).splitlines():
         match = LINE_PATTERN.match(line)
         if not match:
             continue
@@ -80,7 +79,7 @@ def entry_files(group: str, name: str, conf_dir: Path = CONF_DIR) -> list[Path]:
     path = conf_dir / group / f"{name}.yaml"
     if not path.is_file():
         return []
-    data = yaml.safe_load(path.read_text()) or {}
+    data = read_yaml(path) or {}
     bases = [d for d in data.get("defaults", []) if isinstance(d, str) and d != "_self_"]
     return [*(f for base in bases for f in entry_files(group, base, conf_dir)), path]
 

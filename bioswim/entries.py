@@ -15,6 +15,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from bioswim.config import CONF_DIR, build_component, validate_component
 from bioswim.errors import ConfigError
+from bioswim.files import read_omegaconf
 
 
 def entry(group: str, name: str, conf_dir: Path = CONF_DIR) -> DictConfig:
@@ -23,7 +24,7 @@ def entry(group: str, name: str, conf_dir: Path = CONF_DIR) -> DictConfig:
     if not path.is_file():
         known = sorted(p.stem for p in (conf_dir / group).glob("*.yaml"))
         raise ConfigError(f"{group}={name!r}: no such entry; choose one of {', '.join(known)}")
-    own = OmegaConf.load(path)
+    own = read_omegaconf(path)
     assert isinstance(own, DictConfig)
     defaults = list(own.pop("defaults", None) or ["_self_"])
     parts = [own if base == "_self_" else entry(group, str(base), conf_dir) for base in defaults]

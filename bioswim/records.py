@@ -105,6 +105,14 @@ def runs_replaced(study_dir: Path, run_names: list[str], configs: list[dict]) ->
     return replaced
 
 
+def linked_run_folder(study_dir: Path, run_names: list[str]) -> Path | None:
+    """The first of `runs/` and its run folders that is a symbolic link (bioswim never deletes through one)."""
+    runs = study_dir / "runs"
+    if runs.is_symlink():
+        return runs
+    return next((runs / name for name in run_names if (runs / name).is_symlink()), None)
+
+
 def write_series(path: Path, columns: dict[str, Any]) -> None:
     """Write equal-length columns as CSV: numbers at full precision, anything else (a waveform's name) as text."""
     names = list(columns)

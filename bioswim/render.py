@@ -9,11 +9,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from omegaconf import OmegaConf
 
 from bioswim.algos.base import PolicyAlgo
 from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import run_episode
+from bioswim.files import read_omegaconf
 from bioswim.records import CONFIG
 from bioswim.run import build_components
 from bioswim.tasks.views import robot_view
@@ -45,7 +45,7 @@ def render_run(
     """
     if not (run_dir / CONFIG).is_file():
         raise ConfigError(f"{run_dir}: not a run folder (no {CONFIG}); give a folder under <study>/runs/")
-    cfg = OmegaConf.load(run_dir / CONFIG)
+    cfg = read_omegaconf(run_dir / CONFIG)
     _, task, algo, _ = build_components(cfg)
     if not isinstance(algo, PolicyAlgo):
         raise ConfigError(f"{run_dir}: algo {cfg.algo._target_} has no policy to replay")

@@ -85,6 +85,8 @@ def start_afresh(run_dir: Path, config_text: str) -> int | None:
     Hydra's record of this job stays, and a learner's checkpoint of a run of this very config, for the run to
     resume from: its env steps.
     """
+    if run_dir.is_symlink() or run_dir.parent.is_symlink():  # the plan refuses it; never delete through a link
+        raise RuntimeError(f"{run_dir} is a symbolic link: bioswim never deletes through one")
     if run_dir.parent.name != "runs":
         (run_dir / RESULT).unlink(missing_ok=True)
         return None

@@ -15,14 +15,19 @@ import typing
 from collections.abc import Callable
 from pathlib import Path
 
-from omegaconf import OmegaConf
-
 from bioswim.config import CONF_DIR, check_config_dirs, import_target
 from bioswim.errors import ConfigError, StudyInterrupted, Terminated
+from bioswim.files import read_omegaconf
 from bioswim.interrupts import stop_if_requested
 from bioswim.lock import study_lock
 from bioswim.provenance import PROVENANCE, now, provenance
-from bioswim.records import finished_config_hash, runs_replaced, settle_stale_runs, write_atomic
+from bioswim.records import (
+    finished_config_hash,
+    linked_run_folder,
+    runs_replaced,
+    settle_stale_runs,
+    write_atomic,
+)
 from bioswim.study import StudyOutcome, aggregate
 from bioswim.sweep.plan import SweepPlan, plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
@@ -94,7 +99,15 @@ class StudyRunner:
             return aggregate(plan.sweep_dir), plan.sweep_dir
 
     def refuse_to_replace(self, plan: SweepPlan) -> None:
-        """A ConfigError (nothing written) if the sweep would rerun finished runs with another config, unforced."""
+        """A ConfigError (nothing written) if the sweep would rerun finished runs with another config, unforced.
+
+        Or if a run folder (or `runs/`) is a symbolic link: emptying it for a rerun would delete its target's files.
+        """
+        linked = linked_run_folder(plan.sweep_dir, plan.run_names)
+        if linked is not None:
+            raise ConfigError(
+                f"{linked} is a symbolic link: bioswim never deletes through one; replace it by a folder or remove it"
+            )
         replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
         if not replaced or self.force:
             return
@@ -141,7 +154,7 @@ def chosen_launcher(hydra_overrides: list[str]) -> tuple[str, str | None]:
     chosen = [line.split("=", 1)[1] for line in hydra_overrides if line.startswith("hydra/launcher=")]
     name = chosen[-1] if chosen else "local"
     entry = CONF_DIR / "hydra" / "launcher" / f"{name}.yaml"
-    return name, OmegaConf.load(entry).get("_target_") if entry.is_file() else None
+    return name, read_omegaconf(entry).get("_target_") if entry.is_file() else None
 
 
 def launcher_warm_up(hydra_overrides: list[str]) -> contextlib.AbstractContextManager:

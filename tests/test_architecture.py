@@ -14,6 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 # bottom to top: a room may import the rooms of the layers below its own, never its own layer's others or above
 LAYERS = [
     {"errors"},
+    {"files"},  # every file read as UTF-8 YAML, JSON or CSV: a bad file is one line
     {"provenance", "config", "lock", "interrupts"},
     {"entries", "papers"},  # builds from conf/ what a _target_ names (imported by name); the papers' names
     {"records", "deviations"},

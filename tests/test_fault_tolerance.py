@@ -1,11 +1,14 @@
 """Faults under parallel runs: a killed joblib worker, two runs of one study at once, a full disk."""
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
+
+import pytest
 
 from bioswim.cli import main
 from bioswim.lock import study_lock
@@ -143,3 +146,28 @@ def test_forked_local_workers_give_the_sequential_summary_and_a_failure_stays_a_
     assert len(shown) == 3 and all("RuntimeError: boom at 2 Hz" in line and "error.log)" in line for line in shown)
     failed = [p for p in folder.glob("runs/*/result.json") if "boom at 2 Hz" in p.read_text()]
     assert len(failed) == 3 and len(list(folder.glob("runs/*/result.json"))) == 12  # 3 waves × 4 frequencies
+
+
+@pytest.mark.parametrize("linked", ["run", "runs"])
+def test_a_run_folder_that_is_a_link_is_refused_and_its_target_kept(tmp_path, linked):
+    """D2 of issue 23: emptying a linked run folder for a rerun would delete the link's target; refused, exit 2."""
+    study = tmp_path / "study"
+    command = [sys.executable, "-m", "bioswim.cli", "run", "study=hexapod_depth", "profile=smoke"]
+    command.append(f"hydra.sweep.dir={study}")
+    done = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    run = next((study / "runs").iterdir())
+    victim = tmp_path / "victim"
+    victim.mkdir()
+    (victim / "precious.txt").write_text("keep me")
+    if linked == "run":
+        shutil.rmtree(run)
+        run.symlink_to(victim, target_is_directory=True)  # an unfinished run whose folder is a link
+    else:
+        shutil.rmtree(study / "runs")
+        (study / "runs").symlink_to(victim, target_is_directory=True)
+    again = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    lines = [line for line in again.stderr.splitlines() if line.strip()]
+    assert again.returncode == 2 and len(lines) == 1 and "symbolic link" in lines[0], again.stderr[-2000:]
+    assert "Traceback" not in again.stderr
+    assert sorted(p.name for p in victim.iterdir()) == ["precious.txt"]

@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from bioswim.cli import main
+from bioswim.config import CONF_DIR
 from bioswim.fit.fin import fit_fin, quasi_static_gain
 from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
 from bioswim.fit.tables import FinTrace
@@ -163,3 +164,34 @@ def test_empty_file_is_bad_input(tmp_path, capsys):
     assert main(["fit", "thrust", str(path), "--out", str(tmp_path / "out")]) == 2
     assert "empty" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+def test_fit_refuses_a_base_robot_without_the_fitted_key(synthesized, tmp_path, capsys):
+    """D9 of issue 23: a µBot entry has no drag_coefficient; the fit would write a robot.yaml without its value."""
+    out = tmp_path / "fitted"
+    ubot = CONF_DIR / "robot" / "ubot_rect.yaml"
+    assert main(["fit", "drag", str(synthesized / "drag.csv"), "--out", str(out), "--robot", str(ubot)]) == 2
+    assert "no drag_coefficient to hold the fitted value" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_fit_refuses_an_out_that_is_a_file(synthesized, tmp_path, capsys):
+    taken = tmp_path / "taken"
+    taken.write_text("not a folder")
+    assert main(["fit", "drag", str(synthesized / "drag.csv"), "--out", str(taken)]) == 2
+    assert "a file, not a folder" in capsys.readouterr().err
+    assert taken.read_text() == "not a folder"
+
+
+def test_fit_refuses_a_fin_table_without_run_ids_and_cells_beyond_any_reading(synthesized, tmp_path, capsys):
+    """D13 of issue 23: both ended in tracebacks inside the fit."""
+    traces = pd.read_csv(synthesized / "traces.csv").assign(run=np.nan)
+    traces.to_csv(tmp_path / "no_runs.csv", index=False)
+    assert main(["fit", "fin", str(tmp_path / "no_runs.csv"), "--out", str(tmp_path / "a")]) == 2
+    assert "column run is empty" in capsys.readouterr().err
+    drag = pd.read_csv(synthesized / "drag.csv")
+    drag.loc[0, "drag_n"] = 1e308
+    drag.to_csv(tmp_path / "huge.csv", index=False)
+    assert main(["fit", "drag", str(tmp_path / "huge.csv"), "--out", str(tmp_path / "b")]) == 2
+    assert "beyond ±1e+06" in capsys.readouterr().err
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()

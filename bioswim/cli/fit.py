@@ -8,27 +8,56 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 
 from bioswim.errors import ConfigError
-from bioswim.fit.fin import FitError, fit_fin
+from bioswim.files import read_yaml
+from bioswim.fit.fin import FIN_PARAMETERS, ROBOT_KEYS, FitError, fit_fin
 from bioswim.fit.outputs import BASE_ROBOT, BEAVER_ROBOT, draw_fin, draw_line, draw_pitch_ranges, write_fit
 from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
 from bioswim.fit.tables import DRAG_COLUMNS, THRUST_COLUMNS, read_fin_traces, read_table
 from bioswim.fit.thrust_drag import fit_drag, fit_thrust, thrust_regressor
 from bioswim.records import write_atomic
 
+# the robot keys each fit writes its values into
+FITTED_KEYS = {
+    "fin": [keyword for keyword, *_ in FIN_PARAMETERS.values()],
+    "thrust": [ROBOT_KEYS["Ct"]],
+    "drag": [ROBOT_KEYS["Cd"]],
+}
+
+
+def check_out_folder(out: Path) -> None:
+    """Refuse an --out that exists and is not a folder."""
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"--out {out}: a file, not a folder; give a folder to write fit.json and robot.yaml into")
+
+
+def check_base_robot(robot: Path, keys: list[str]) -> None:
+    """Refuse a --robot file that is missing, unreadable, not a mapping, or lacks a key the fit writes."""
+    if not robot.is_file():
+        raise ConfigError(f"--robot {robot}: no such file")
+    entry = read_yaml(robot, label="--robot ")
+    if not isinstance(entry, dict):
+        raise ConfigError(f"--robot {robot}: expected a robot entry (a mapping of keys), got {type(entry).__name__}")
+    missing = [key for key in keys if key not in entry]
+    if missing:
+        raise ConfigError(
+            f"--robot {robot}: no {', '.join(missing)} to hold the fitted value; give a fish_ode robot entry"
+        )
+
 
 def fit_command(args: argparse.Namespace) -> int:
     """Run one `bioswim fit` action; 1 when the fit does not converge (nothing written), else 0."""
+    check_out_folder(args.out)
     if args.action == "synthesize":
         return synthesize_command(args)
     if args.action == "beaver":
         return beaver_command(args)
     args.robot = args.robot or BASE_ROBOT
-    if not args.robot.is_file():
-        raise ConfigError(f"--robot {args.robot}: no such file")
+    check_base_robot(args.robot, FITTED_KEYS[args.action])
     try:
         if args.action == "fin":
             if args.substeps < 1:

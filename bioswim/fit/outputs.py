@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from bioswim.config import CONF_DIR
+from bioswim.files import read_text
 from bioswim.fit.fin import ROBOT_KEYS, FitResult
 from bioswim.records import json_safe, write_atomic
 
@@ -47,7 +48,7 @@ def robot_yaml(result: FitResult, source: str, base: Path = BASE_ROBOT, keys: di
     """
     header = "# Written by `bioswim fit`"
     lines = [f"{header} from {base.name}: lines that say `fitted` hold fitted values, SI units."]
-    for line in base.read_text().splitlines():
+    for line in read_text(base).splitlines():
         if line.startswith(header):
             continue  # a fitted entry refitted: one header
         match = re.match(r"^(\w+):[^#]*(?:#(.*))?$", line)
@@ -63,8 +64,8 @@ def write_fit(
     out: Path, result: FitResult, source: str, draw, base: Path = BASE_ROBOT, keys: dict[str, str] = ROBOT_KEYS
 ) -> None:
     """Write fit.json, robot.yaml and figure.png into out, each whole or not at all."""
-    out.mkdir(parents=True, exist_ok=True)
     text_json, text_yaml = fit_json(result), robot_yaml(result, source, base, keys)
+    out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=out) as tmp:
         figure = Path(tmp) / "figure.png"
         draw(figure)

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from bioswim.errors import ConfigError
+from bioswim.files import read_csv, read_text
 
 FIN_COLUMNS = ("run", "t", "phi_c_deg", "alpha_deg")
 THRUST_COLUMNS = ("frequency_hz", "alpha_max_deg", "thrust_n")
@@ -26,18 +27,16 @@ class FinTrace:
     fin: np.ndarray
 
 
+LARGEST_READING = 1e6  # SI units: no recorded time, angle, speed or force of these robots comes near; chosen
+
+
 def read_table(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
     """The table with the required numeric columns; a ConfigError names a missing column or a bad cell."""
-    try:
-        table = pd.read_csv(path)
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: no such file") from None
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot be read: {exc.strerror}") from None
-    except pd.errors.EmptyDataError:
-        raise ConfigError(f"{path}: the file is empty; expected columns {', '.join(columns)}") from None
-    except (pd.errors.ParserError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"{path}: not a CSV table: {str(exc).splitlines()[0]}") from None
+    if not Path(path).is_file():
+        raise ConfigError(f"{path}: no such file")
+    if not read_text(path).strip():
+        raise ConfigError(f"{path}: the file is empty; expected columns {', '.join(columns)}")
+    table = read_csv(path)
     missing = [c for c in columns if c not in table.columns]
     if missing:
         raise ConfigError(f"{path}: missing column {missing[0]}; expected columns {', '.join(columns)}")
@@ -47,12 +46,14 @@ def read_table(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
         if column == "run":
             continue
         values = pd.to_numeric(table[column], errors="coerce")
-        bad = values.isna() | ~np.isfinite(values.to_numpy(dtype=float, na_value=np.nan))
+        numbers = values.to_numpy(dtype=float, na_value=np.nan)
+        bad = values.isna() | ~np.isfinite(numbers) | (np.abs(np.nan_to_num(numbers)) > LARGEST_READING)
         if bad.any():
             row = int(np.flatnonzero(bad.to_numpy())[0])
             raw = table[column].iloc[row]
-            what = "not a finite number" if isinstance(raw, str) else "NaN or infinite"
-            raise ConfigError(f"{path}: column {column}, row {row + 2}: {raw!r} is {what}")
+            what = "not a finite number" if isinstance(raw, str) else f"NaN, infinite or beyond ±{LARGEST_READING:g}"
+            shown = repr(raw) if isinstance(raw, str) else f"{float(raw):g}"
+            raise ConfigError(f"{path}: column {column}, row {row + 2}: {shown} is {what}")
         table[column] = values.astype(float)
     return table
 
@@ -73,4 +74,6 @@ def read_fin_traces(path: Path) -> list[FinTrace]:
         if np.ptp(command) == 0 or np.ptp(fin) == 0:
             raise ConfigError(f"{path}: run {run} has no motion (constant command or fin angle); nothing to fit")
         traces.append(FinTrace(str(run), t - t[0], command, fin))
+    if not traces:
+        raise ConfigError(f"{path}: no row names its run (column run is empty); each trace needs a run id")
     return traces

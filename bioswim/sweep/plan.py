@@ -6,7 +6,6 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
 from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.override_parser.types import Override
@@ -16,10 +15,12 @@ from omegaconf.errors import OmegaConfBaseException
 
 from bioswim.config import COMPONENTS, CONF_DIR, resolved_config, validate_resolved
 from bioswim.errors import ConfigError
+from bioswim.files import read_text, read_yaml
 from bioswim.records import PLAN, STUDY_COPY, write_atomic
 from bioswim.sweep.compose import JobComposer, parse_all, parse_override
 from bioswim.sweep.hydra_private import BasicSweeper, get_overrides_dirname
 from bioswim.sweep.study_spec import StudySpec, find_study, hydra_value, load_study
+from bioswim.sweep.study_targets import check_targets
 
 GROUPS = ("robot", "task", "algo", "evaluate", "profile")
 NAME_MAX = 255  # bytes in one file or folder name (Linux's ext4, XFS, tmpfs; macOS's APFS)
@@ -54,7 +55,7 @@ class SweepPlan:
             self.sweep_dir.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise ConfigError(f"hydra.sweep.dir={self.sweep_dir}: cannot create the folder: {exc.strerror}") from None
-        write_atomic(self.sweep_dir / STUDY_COPY, self.study_file.read_text())
+        write_atomic(self.sweep_dir / STUDY_COPY, read_text(self.study_file))
         plan = {
             "study": self.study.name,
             "profile": self.profile,
@@ -93,6 +94,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) 
     if "profile" in by_key and by_key["profile"].is_sweep_override():
         raise ConfigError("profile: give one profile per command")
     spec = load_study(study_file)
+    check_targets(spec, study_file)
     study = spec.resolved(profile)
 
     lines = {"study": f"study={spec.name}", **profile_overrides(profile, config_dirs)}
@@ -164,17 +166,14 @@ def entry_file_overrides(group: str, path: Path) -> dict[str, str]:
     """`robot=PATH.yaml`: the conf entry with the file's `_target_`, then each of the file's values over it."""
     if not path.is_file():
         raise ConfigError(f"{group}={path}: no such file")
-    try:
-        entry = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{group}={path}: malformed YAML: {str(exc).splitlines()[0]}") from None
+    entry = read_yaml(path, label=f"{group}=")
     if not isinstance(entry, dict) or "_target_" not in entry:
         raise ConfigError(f"{group}={path}: expected a {group} entry with a _target_")
     for key, value in entry.items():
         if not isinstance(value, str | int | float | bool):
             raise ConfigError(f"{group}={path}: {key} must be a number or a word, not {value!r}")
     for candidate in sorted((CONF_DIR / group).glob("*.yaml")):
-        if (yaml.safe_load(candidate.read_text()) or {}).get("_target_") == entry["_target_"]:
+        if (read_yaml(candidate) or {}).get("_target_") == entry["_target_"]:
             lines = {group: f"{group}={candidate.stem}"}
             lines.update({f"{group}.{k}": f"{group}.{k}={hydra_value(v)}" for k, v in entry.items() if k != "_target_"})
             return lines

@@ -6,12 +6,12 @@ import re
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from bioswim.analysis.statistics import OPERATORS
 from bioswim.config import STUDIES_DIR
 from bioswim.errors import ConfigError
+from bioswim.files import read_yaml
 
 Scalar = str | int | float | bool
 SMOKE = "smoke"
@@ -235,13 +235,7 @@ def list_studies(extra_dirs: list[Path] = ()) -> dict[str, Path]:
 
 def load_study(path: Path, name: str | None = None) -> StudySpec:
     """Read and validate a study file; its name is the file's stem unless given."""
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ConfigError(f"study file {path}: malformed YAML{where}: {problem}") from None
+    data = read_yaml(path, label="study file ")
     if not isinstance(data, dict):
         raise ConfigError(f"study file {path}: expected a mapping of study keys, got {type(data).__name__}")
     data.setdefault("name", name or path.stem)

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from bioswim.errors import ConfigError
 from bioswim.provenance import code_version
 
 RESULT = "result.json"
@@ -59,18 +60,74 @@ def json_safe(value: Any) -> Any:
     return value
 
 
+PLAN_FIELDS = {"study": str, "profile": str, "runs": list, "keys": list}  # what a sweep.json must hold
+
+
+def read_plan(study_dir: Path) -> dict[str, Any]:
+    """The study folder's sweep.json, checked to be a sweep record (a ConfigError naming what is wrong)."""
+    path = study_dir / PLAN
+    try:
+        plan = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise ConfigError(f"{path}: not a bioswim sweep record: {str(exc).splitlines()[0]}") from None
+    if not isinstance(plan, dict):
+        raise ConfigError(f"{path}: not a bioswim sweep record (a JSON object of {', '.join(PLAN_FIELDS)})")
+    for field, kind in PLAN_FIELDS.items():
+        if not isinstance(plan.get(field), kind):
+            raise ConfigError(f"{path}: not a bioswim sweep record: {field} must be a {kind.__name__}")
+    if not all(isinstance(name, str) for name in plan["runs"]):
+        raise ConfigError(f"{path}: not a bioswim sweep record: runs must be run folder names")
+    return plan
+
+
 def write_result(run_dir: Path, result: dict[str, Any]) -> None:
-    """Write a run's result.json (the last record a run writes: its presence means the run ended)."""
-    write_atomic(run_dir / RESULT, json.dumps(json_safe(result), indent=1, sort_keys=True) + "\n")
+    """Write a run's result.json (the last record a run writes: its presence means the run ended).
+
+    It carries a digest of its config.yaml and a checksum of what it says, so that an edited record or an
+    edited config is noticed (`result_problem`) and the run is run again.
+    """
+    record = json_safe(result)
+    if (run_dir / CONFIG).is_file():
+        record["config_file_digest"] = file_digest(run_dir / CONFIG)
+    record["checksum"] = record_checksum(record)
+    write_atomic(run_dir / RESULT, json.dumps(record, indent=1, sort_keys=True) + "\n")
+
+
+def file_digest(path: Path) -> str:
+    """A short digest of a file's bytes."""
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+
+
+def record_checksum(record: dict[str, Any]) -> str:
+    """A short digest of everything a result says but its checksum."""
+    said = {key: value for key, value in record.items() if key != "checksum"}
+    return hashlib.sha256(json.dumps(said, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def loaded_result(run_dir: Path) -> tuple[dict[str, Any] | None, str | None]:
+    """A run's result and, where it cannot be trusted, why (one line); (None, None) when it has none."""
+    path = run_dir / RESULT
+    if not path.exists():
+        return None, None
+    try:
+        result = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        return None, f"result.json cannot be read: {str(exc).splitlines()[0]}"
+    if not isinstance(result, dict) or result.get("status") not in STATUSES:
+        return None, f"result.json is not a run record (its status is none of {', '.join(STATUSES)})"
+    if not isinstance(result.get("metrics", {}), dict) or not isinstance(result.get("params", {}), dict):
+        return None, "result.json's metrics or params are not a mapping"
+    if "checksum" in result and result["checksum"] != record_checksum(result):
+        return None, "result.json was edited: its checksum does not match what it says"
+    digest = result.get("config_file_digest")
+    if digest is not None and (not (run_dir / CONFIG).is_file() or file_digest(run_dir / CONFIG) != digest):
+        return None, "config.yaml was edited or removed after the run: it is not the config the run ran"
+    return result, None
 
 
 def read_result(run_dir: Path) -> dict[str, Any] | None:
-    """A run's result, or None when it has none or it cannot be read."""
-    try:
-        result = json.loads((run_dir / RESULT).read_text())
-    except (OSError, ValueError):
-        return None
-    return result if isinstance(result, dict) and result.get("status") in STATUSES else None
+    """A run's result, or None when it has none or it cannot be trusted (a rerun then runs it again)."""
+    return loaded_result(run_dir)[0]
 
 
 def finished_config_hash(run_dir: Path) -> str | None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import yaml
@@ -10,21 +9,22 @@ import yaml
 from bioswim.errors import ConfigError
 from bioswim.learn import checkpoint
 from bioswim.lock import lock_holder
-from bioswim.records import CONFIG, PLAN, read_result
+from bioswim.records import CONFIG, PLAN, loaded_result, read_plan
 
 
 def study_status(study_dir: Path) -> list[str]:
     """Lines that say where the study folder stands, for `bioswim status`."""
-    try:
-        plan = json.loads((Path(study_dir) / PLAN).read_text())
-        names = list(plan["runs"])
-    except (OSError, ValueError, KeyError, TypeError):
-        raise ConfigError(f"{study_dir}: not a study folder (no readable {PLAN}); run a study into it first") from None
+    if not (Path(study_dir) / PLAN).is_file():
+        raise ConfigError(f"{study_dir}: not a study folder (no {PLAN}); run a study into it first")
+    plan = read_plan(Path(study_dir))
+    names = plan["runs"]
     runs = Path(study_dir) / "runs"
-    results = {name: read_result(runs / name) for name in names}
+    loaded = {name: loaded_result(runs / name) for name in names}
+    results = {name: result for name, (result, _) in loaded.items()}
+    corrupt = {name: problem for name, (_, problem) in loaded.items() if problem is not None}
     finished = [r for r in results.values() if r is not None and r["status"] == "ok"]
     failed = [name for name, r in results.items() if r is not None and r["status"] != "ok"]
-    started = [name for name, r in results.items() if r is None and (runs / name / CONFIG).is_file()]
+    started = [n for n, r in results.items() if r is None and n not in corrupt and (runs / n / CONFIG).is_file()]
     holder = lock_holder(Path(study_dir))
     running = started if holder is not None else []
     left = len(names) - len(finished) - len(failed) - len(running)
@@ -39,6 +39,7 @@ def study_status(study_dir: Path) -> list[str]:
         doing = "running" if holder is not None else "stopped (a rerun resumes it)"
         lines.append(f"  {doing}: {name}{progress[name][1]}")
     lines += [f"  failed: {name}: {results[name].get('error', '')}" for name in failed]
+    lines += [f"  corrupt: {name}: {problem} (left: a rerun runs it again)" for name, problem in corrupt.items()]
     lines.append(time_left(finished, left + len(running) - sum(p[0] for p in progress.values())))
     return lines
 

@@ -22,7 +22,7 @@ from bioswim.config import import_target
 from bioswim.deviations import Deviation, study_deviations
 from bioswim.errors import ConfigError
 from bioswim.provenance import PROVENANCE
-from bioswim.records import PLAN, STUDY_COPY, json_safe, read_result, write_atomic
+from bioswim.records import PLAN, STUDY_COPY, json_safe, loaded_result, read_plan, write_atomic
 from bioswim.report import FIGURES, render_report, run_count
 from bioswim.sweep.study_spec import StudySpec, load_study
 
@@ -81,8 +81,23 @@ def column_names(keys: list[str]) -> dict[str, str]:
 
 
 def read_results(study_dir: Path, plan: dict[str, Any]) -> dict[str, dict[str, Any] | None]:
-    """Each planned run's result.json (None where a run has none), read once for the summary and the commits."""
-    return {name: read_result(study_dir / "runs" / name) for name in plan["runs"]}
+    """Each planned run's result.json, read once for the summary and the commits.
+
+    None where a run has none; a record that cannot be trusted is a `corrupt` result naming why, and the rest
+    are aggregated.
+    """
+    results = {}
+    for name in plan["runs"]:
+        result, problem = loaded_result(study_dir / "runs" / name)
+        if problem is not None:  # the console and report.md list it beside the failed runs
+            result = {"params": params_of_name(name), "status": "corrupt", "metrics": {}, "error": problem}
+        results[name] = result
+    return results
+
+
+def params_of_name(name: str) -> dict[str, Any]:
+    """A run's swept values read back from its folder name (`key=value,...`)."""
+    return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in name.split(",") if "=" in item)}
 
 
 def collect(
@@ -100,8 +115,7 @@ def collect(
     rows = []
     for name, result in results.items():
         if result is None:
-            params = {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in name.split(",") if "=" in item)}
-            result = {"params": params, "status": "missing", "metrics": {}, "error": "no result.json"}
+            result = {"params": params_of_name(name), "status": "missing", "metrics": {}, "error": "no result.json"}
         rows.append({**result, "run": name})
     found = {k for row in rows for k in row.get("params", {})}
     keys = [k for k in keys if k in found] + sorted(found - set(keys))
@@ -217,12 +231,8 @@ def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
     """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder (into out_dir)."""
     if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
         raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
-    try:
-        plan = json.loads((study_dir / PLAN).read_text())
-        name = plan["study"]
-    except (ValueError, KeyError, TypeError):
-        raise ConfigError(f"{study_dir / PLAN}: not a bioswim sweep record") from None
-    spec = load_study(study_dir / STUDY_COPY, name=name)
+    plan = read_plan(study_dir)
+    spec = load_study(study_dir / STUDY_COPY, name=plan["study"])
     out_dir = study_dir if out_dir is None else out_dir
     out_dir.mkdir(exist_ok=True)
     results = read_results(study_dir, plan)

@@ -8,6 +8,7 @@ from PIL import Image
 from bioswim.analysis.tables import cross_table_with_paper
 from bioswim.cli import main
 from bioswim.provenance import code_version
+from bioswim.records import write_result
 
 SMOKE = ["run", "study=hexapod_depth", "profile=smoke"]
 
@@ -28,7 +29,7 @@ def test_another_commits_runs_are_kept_and_named_or_rerun_when_asked(tmp_path, c
     assert main([*SMOKE, f"hydra.sweep.dir={tmp_path}"]) == 0
     record = next(tmp_path.glob("runs/*/result.json"))
     old = json.loads(record.read_text())
-    record.write_text(json.dumps({**old, "git_commit": "0123abc"}))
+    write_result(record.parent, {**old, "git_commit": "0123abc"})  # as another commit's run would have left it
     capsys.readouterr()
     assert main([*SMOKE, f"hydra.sweep.dir={tmp_path}"]) == 0
     assert "1 finished runs come from another commit (0123abc); kept" in capsys.readouterr().err

@@ -1,11 +1,22 @@
 """Run records are written atomically and read back safely."""
 
+import json
 import os
 
 import numpy as np
 import pytest
 
-from bioswim.records import config_hash, finished_config_hash, read_result, write_atomic, write_result, write_series
+from bioswim.errors import ConfigError
+from bioswim.records import (
+    config_hash,
+    finished_config_hash,
+    loaded_result,
+    read_plan,
+    read_result,
+    write_atomic,
+    write_result,
+    write_series,
+)
 
 
 def test_a_write_that_fails_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
@@ -47,3 +58,63 @@ def test_series_are_written_at_full_precision(tmp_path):
     write_series(tmp_path / "m.csv", {"t": np.array([0.1, 0.2]), "x": np.array([1 / 3, 2.0])})
     lines = (tmp_path / "m.csv").read_text().splitlines()
     assert lines == ["t,x", "0.1,0.3333333333333333", "0.2,2.0"]
+
+
+def finished_run(tmp_path):
+    """A run folder with its config.yaml and an ok result.json, as a run leaves them."""
+    (tmp_path / "config.yaml").write_text("robot:\n  mass_kg: 3.1\n")
+    write_result(tmp_path, {"status": "ok", "seed": 0, "config_hash": "abc", "metrics": {"speed": 0.25}})
+    return json.loads((tmp_path / "result.json").read_text())
+
+
+def test_a_result_carries_its_checksum_and_its_configs_digest(tmp_path):
+    record = finished_run(tmp_path)
+    assert set(record) >= {"checksum", "config_file_digest"}
+    assert loaded_result(tmp_path) == (record, None)
+
+
+@pytest.mark.parametrize(
+    ("edit", "problem"),
+    [
+        (lambda d: d["metrics"].update(speed=float("nan")), "checksum does not match"),  # a NaN that holds a claim
+        (lambda d: d["metrics"].update(speed=9.0), "checksum does not match"),
+        (lambda d: d.update(metrics=5), "metrics or params are not a mapping"),
+        (lambda d: d.update(status="great"), "not a run record"),
+    ],
+)
+def test_an_edited_result_is_not_trusted_and_says_why(tmp_path, edit, problem):
+    record = finished_run(tmp_path)
+    edit(record)
+    (tmp_path / "result.json").write_text(json.dumps(record))
+    result, why = loaded_result(tmp_path)
+    assert result is None and problem in why
+    assert read_result(tmp_path) is None and finished_config_hash(tmp_path) is None  # so a rerun runs it again
+
+
+def test_an_edited_config_is_noticed(tmp_path):
+    finished_run(tmp_path)
+    (tmp_path / "config.yaml").write_text("robot:\n  mass_kg: 9.9\n")
+    assert "config.yaml was edited" in loaded_result(tmp_path)[1]
+    (tmp_path / "config.yaml").unlink()
+    assert "config.yaml was edited or removed" in loaded_result(tmp_path)[1]
+
+
+def test_a_record_from_before_checksums_is_still_read(tmp_path):
+    (tmp_path / "result.json").write_text(json.dumps({"status": "ok", "config_hash": "abc", "metrics": {"x": 1.0}}))
+    assert loaded_result(tmp_path)[1] is None and finished_config_hash(tmp_path) == "abc"
+
+
+@pytest.mark.parametrize(
+    ("plan", "problem"),
+    [
+        ({"study": "s", "profile": "full", "keys": []}, "runs must be a list"),
+        ({"study": "s", "profile": "full", "keys": [], "runs": 5}, "runs must be a list"),
+        ({"study": "s", "profile": "full", "keys": [], "runs": [1, 2]}, "runs must be run folder names"),
+        ([1, 2], "a JSON object"),
+        ("{", "not a bioswim sweep record"),
+    ],
+)
+def test_a_damaged_sweep_record_is_one_line(tmp_path, plan, problem):
+    (tmp_path / "sweep.json").write_text(plan if isinstance(plan, str) else json.dumps(plan))
+    with pytest.raises(ConfigError, match=problem):
+        read_plan(tmp_path)

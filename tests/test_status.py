@@ -9,6 +9,7 @@ import pytest
 from bioswim.cli import main
 from bioswim.learn.checkpoint import FOLDER, MANIFEST
 from bioswim.lock import lock_holder, study_lock
+from bioswim.records import write_result
 
 STUDY = ["study=fish_speed", "profile=smoke"]
 
@@ -35,7 +36,7 @@ def test_status_counts_finished_failed_running_and_left_runs(study, capsys):
     first, second, third, *_ = runs_of(study)
     (first / "result.json").unlink()  # started (it has its config), no result: running while the lock is held
     result = json.loads((second / "result.json").read_text())
-    (second / "result.json").write_text(json.dumps({**result, "status": "failed", "error": "ValueError: bad"}))
+    write_result(second, {**result, "status": "failed", "error": "ValueError: bad"})  # a failed run's record
     shutil.rmtree(third)  # never started: left
     (first / FOLDER).mkdir()
     (first / FOLDER / MANIFEST).write_text(json.dumps({"env_steps": 10}))
@@ -79,3 +80,14 @@ def test_dry_run_lists_each_run_and_what_would_happen_and_writes_nothing(study, 
     fresh = tmp_path / "fresh"
     assert main(["run", *STUDY, f"hydra.sweep.dir={fresh}", "--dry-run"]) == 0
     assert not fresh.exists()
+
+
+def test_status_lists_a_corrupt_record_as_left_for_a_rerun(study, capsys):
+    first, *_ = runs_of(study)
+    record = json.loads((first / "result.json").read_text())
+    record["metrics"] = {name: 0.0 for name in record["metrics"]}  # hand-edited numbers
+    (first / "result.json").write_text(json.dumps(record))
+    assert main(["status", str(study)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "8 finished, 0 failed, 0 running, 1 left" in lines[0]
+    assert any(line.startswith(f"  corrupt: {first.name}: result.json was edited") for line in lines)

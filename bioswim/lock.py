@@ -1,4 +1,7 @@
-"""One `bioswim run` per study folder at a time: an exclusive lock, released when the process ends (even killed)."""
+"""One `bioswim run` per study folder at a time: an exclusive lock, released when the process ends (even killed).
+
+Forked workers do not inherit it (`_drop_inherited_locks`), so the lock is the process's that the lock file names.
+"""
 
 from __future__ import annotations
 
@@ -12,6 +15,25 @@ from pathlib import Path
 from bioswim.errors import ConfigError
 
 LOCK = ".bioswim.lock"  # in the study folder; holds the pid of the run that has it
+_HELD: set[int] = set()  # the file descriptors of the locks this process holds
+
+
+def _drop_inherited_locks() -> None:
+    """In a child just forked: point the inherited lock descriptors at /dev/null, so only the parent holds a lock.
+
+    A flock belongs to the open file, which a fork shares: a worker that outlived a killed parent would hold
+    the study folder for good. The child's copies are replaced, not closed, so that its file objects stay valid.
+    """
+    if not _HELD:
+        return
+    null = os.open(os.devnull, os.O_RDWR)
+    for fd in _HELD:
+        os.dup2(null, fd)
+    os.close(null)
+    _HELD.clear()
+
+
+os.register_at_fork(after_in_child=_drop_inherited_locks)
 
 
 @contextlib.contextmanager
@@ -36,8 +58,10 @@ def study_lock(folder: Path) -> Iterator[None]:
         handle.truncate()
         handle.write(f"{os.getpid()}\n")
         handle.flush()
+        _HELD.add(handle.fileno())
         yield
     finally:
+        _HELD.discard(handle.fileno())
         handle.close()
 
 

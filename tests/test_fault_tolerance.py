@@ -171,3 +171,33 @@ def test_a_run_folder_that_is_a_link_is_refused_and_its_target_kept(tmp_path, li
     assert again.returncode == 2 and len(lines) == 1 and "symbolic link" in lines[0], again.stderr[-2000:]
     assert "Traceback" not in again.stderr
     assert sorted(p.name for p in victim.iterdir()) == ["precious.txt"]
+
+
+def test_a_killed_parent_takes_its_forked_workers_with_it_and_frees_the_study(tmp_path):
+    """D1 of issue 23: workers outlived a SIGKILLed parent and held the study lock for good."""
+    sweep = ["study=fish_speed", "profile=smoke", "task.episode_s=100", "hydra.launcher.n_jobs=2"]
+    sweep.append("algo.frequency_hz=" + ",".join(f"{0.2 * i:.1f}" for i in range(1, 31)))
+    command = [sys.executable, "-m", "bioswim.cli", "run", *sweep, f"hydra.sweep.dir={tmp_path}"]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while len(list(tmp_path.glob("runs/*/result.json"))) < 10 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    workers = children_of(process.pid)
+    assert len(workers) >= 2  # the forked workers (and the pool's helpers) are running
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    deadline = time.monotonic() + 10
+    while any(alive(pid) for pid in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert [pid for pid in workers if alive(pid)] == []  # no worker left behind
+    rerun = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    assert rerun.returncode == 0, rerun.stderr[-2000:]
+    assert len(list(tmp_path.glob("runs/*/result.json"))) == 90
+
+
+def alive(pid: int) -> bool:
+    """Whether pid is a live process (not a zombie)."""
+    try:
+        return (Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]) != "Z"
+    except OSError:
+        return False

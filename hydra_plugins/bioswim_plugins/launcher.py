@@ -12,8 +12,12 @@ with an error; the records it had finished stay, and a rerun resumes.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import ctypes.util
 import multiprocessing
 import os
+import signal
 import sys
 import time
 from collections.abc import Sequence
@@ -95,7 +99,8 @@ class LocalLauncher(ContextLauncher):
         progress = Progress(len(jobs), self.progress_every_s)
         returns: dict[int, JobReturn] = {}
         context = multiprocessing.get_context("fork")
-        with ProcessPoolExecutor(self.n_jobs, mp_context=context) as pool:
+        pool = ProcessPoolExecutor(self.n_jobs, mp_context=context, initializer=die_with, initargs=(os.getpid(),))
+        with pool:
             for future in as_completed([pool.submit(_run_chunk, part) for part in chunks]):
                 done = future.result()
                 returns.update(done)
@@ -163,6 +168,16 @@ def chunks_of(jobs: list, parts: int) -> list[list]:
 
 
 _FORKED: tuple[LocalLauncher, JobComposer] | None = None
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal the kernel sends this process when its parent dies
+
+
+def die_with(parent: int) -> None:
+    """In a forked worker: be killed when the parent dies (Linux), and end now if it already has."""
+    with contextlib.suppress(OSError, AttributeError):
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    if os.getppid() != parent:  # the parent died before the line above
+        os._exit(1)
 
 
 def _run_chunk(jobs: list[tuple[int, list[str]]]) -> list[tuple[int, JobReturn]]:

@@ -133,8 +133,8 @@ def execute_run(cfg: DictConfig) -> str:
             write_series(run_dir / f"{name}.csv", columns)
         record.update(status="ok", metrics=json_safe(metrics))
         json.dumps(record["metrics"])  # a metric JSON cannot hold fails the run here, not the sweep
-    except Diverged as exc:
-        record.update(status="diverged", metrics={}, error=str(exc))
+    except (Diverged, OverflowError, FloatingPointError) as exc:  # the physics left what floats can hold
+        record.update(status="diverged", metrics={}, error=str(exc) or type(exc).__name__)
     except Exception as exc:  # a failing run is a result of the sweep, not the end of it
         record.update(status="failed", metrics={}, error=f"{type(exc).__name__}: {exc}")
         write_atomic(run_dir / "error.log", traceback.format_exc())

@@ -36,10 +36,13 @@ from bioswim.sweep.study_spec import list_studies, load_study
 class StudyRunner:
     """Runs studies from Hydra overrides (`study=NAME key=value ...`) into their study folders."""
 
-    def __init__(self, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False) -> None:
+    def __init__(
+        self, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False, allow_large: bool = False
+    ) -> None:
         self.config_dirs = check_config_dirs(config_dirs)
         self.rerun_stale = rerun_stale  # run again the finished runs of another commit (else: keep, and say so)
         self.force = force  # replace finished runs whose config the overrides change (else: refuse, exit 2)
+        self.allow_large = allow_large  # plan more than sweep_size.MAX_RUNS runs (else: refuse, exit 2)
 
     def config_dirs_of(self, overrides: list[str]) -> list[Path]:
         """The runner's config folders, then those a `hydra.searchpath` override names."""
@@ -48,7 +51,7 @@ class StudyRunner:
     def plan(self, overrides: list[str]) -> SweepPlan:
         """The study's sweep with every job validated; the chosen launcher warms up meanwhile."""
         config_dirs = self.config_dirs_of(overrides)
-        plan = plan_sweep(overrides, config_dirs, validate=False)
+        plan = plan_sweep(overrides, config_dirs, validate=False, allow_large=self.allow_large)
         check_launcher_overrides(plan.hydra_overrides)
         with launcher_warm_up(plan.hydra_overrides):
             plan.validate(config_dirs)

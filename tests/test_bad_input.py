@@ -68,6 +68,14 @@ OVERRIDE_CASES = {
     ),
     "zero_frequency": (["study=fish_speed", "algo.frequency_hz=0"], ["algo.frequency_hz", "greater than 0"]),
     "negative_frequency": (["study=fish_speed", "algo.frequency_hz=-1"], ["algo.frequency_hz", "greater than 0"]),
+    "repeated_sweep_value": (  # each value would run twice and duplicate its summary rows
+        ["study=fish_speed", "algo.frequency_hz=1,2,1.0"],
+        ["algo.frequency_hz", "given twice"],
+    ),
+    "sweep_beyond_the_ceiling": (  # counted, not planned: refused at once
+        ["study=fish_speed", "seed=range(0,1000000)"],
+        ["runs (more than 100,000)", "--allow-large"],
+    ),
     "negative_frequency_in_sweep": (
         ["study=fish_speed", "algo.frequency_hz=1,-2"],
         ["algo.frequency_hz", "-2", "greater than 0"],

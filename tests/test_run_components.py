@@ -1,11 +1,13 @@
 """What run.py asks of an algorithm: the Algo interface, and a policy when the study's reference replays one."""
 
+import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from bioswim.algos.base import Algo, PolicyAlgo
+from bioswim.cli import main
 from bioswim.entries import make_algo, make_task
 from bioswim.errors import ConfigError
 from bioswim.run import policy_of_run
@@ -24,3 +26,12 @@ def test_a_reference_that_replays_a_policy_gets_the_runs_or_a_clear_error():
     assert np.asarray(act(None)).shape == (1,)
     with pytest.raises(ConfigError, match="WaveformSweep leaves no policy"):
         policy_of_run(make_algo("waveform_sweep", waveforms=["square"], frequencies_hz=[1.0]), task, Path("."))
+
+
+def test_an_overflow_in_the_physics_is_a_diverged_run(tmp_path):
+    """Also found by issue 23's review: a stiffness of 1e300 rad/s overflowed into a `failed` run."""
+    args = ["run", "study=fish_speed", "profile=smoke", "robot.fin_natural_frequency_rad_s=1e300"]
+    one_run = ["algo.waveform=square", "algo.frequency_hz=1.4", "task.amplitude_deg=40"]
+    main([*args, *one_run, f"hydra.sweep.dir={tmp_path}"])
+    statuses = {json.loads(p.read_text())["status"] for p in tmp_path.glob("runs/*/result.json")}
+    assert statuses == {"diverged"}

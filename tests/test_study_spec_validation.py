@@ -15,6 +15,7 @@ from pydantic import ValidationError
 from bioswim.errors import ConfigError
 from bioswim.sweep.hydra_private import BasicSweeper
 from bioswim.sweep.study_spec import StudySpec, load_study
+from bioswim.sweep.sweep_size import value_key
 
 SETTINGS = settings(max_examples=50, deadline=None)
 # text on one line: no control characters or line/paragraph separators (a key never spans lines)
@@ -38,7 +39,7 @@ strings = st.text() | st.sampled_from(HYDRA_WORDS) | st.from_regex(r"[A-Za-z_][\
 scalars = strings | st.integers() | st.floats(allow_nan=False) | st.booleans()
 # `seed` is swept by the study's `seeds`, not by its sweep
 sweep_names = st.text(min_size=1).filter(lambda key: key != "seed")
-sweeps = st.dictionaries(sweep_names, st.lists(scalars, min_size=1, max_size=5), max_size=5)
+sweeps = st.dictionaries(sweep_names, st.lists(scalars, min_size=1, max_size=5, unique_by=value_key), max_size=5)
 seed_lists = st.lists(st.integers(min_value=0, max_value=10_000), min_size=1, max_size=5)
 
 
@@ -68,6 +69,14 @@ def test_an_empty_sweep_list_is_rejected(sweep: dict[str, list[Any]], empty_key:
 
 
 @SETTINGS
+@given(sweeps, sweep_names, st.lists(scalars, min_size=1, max_size=4), st.data())
+def test_a_value_given_twice_in_a_sweep_is_rejected(sweep, key, values, data) -> None:
+    twice = data.draw(st.sampled_from(values))
+    with pytest.raises(ValidationError, match="twice; give each value once"):
+        StudySpec.model_validate({**REQUIRED, "sweep": {**sweep, key: [*values, twice]}})
+
+
+@SETTINGS
 @given(st.lists(st.integers(max_value=10_000), max_size=5).filter(lambda s: not s or min(s) < 0))
 def test_seeds_must_be_non_negative_and_given(seeds: list[int]) -> None:
     with pytest.raises(ValidationError, match="seeds must list at least one non-negative integer"):
@@ -82,7 +91,9 @@ def study_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
 sweep_keys = st.from_regex(r"[a-z][a-z_]{0,8}\.[a-z][a-z_]{0,12}", fullmatch=True)
 # YAML folds control characters and line breaks inside plain text, so the file's strings stay on one line
 file_scalars = one_line_text | st.sampled_from(HYDRA_WORDS) | st.integers() | st.floats(allow_nan=False) | st.booleans()
-file_sweeps = st.dictionaries(sweep_keys, st.lists(file_scalars, min_size=1, max_size=5), max_size=4)
+file_sweeps = st.dictionaries(
+    sweep_keys, st.lists(file_scalars, min_size=1, max_size=5, unique_by=value_key), max_size=4
+)
 
 
 @SETTINGS
@@ -132,7 +143,7 @@ _PARSER = OverridesParser.create()
 
 
 @SETTINGS
-@given(st.lists(scalars, min_size=1, max_size=4))
+@given(st.lists(scalars, min_size=1, max_size=4, unique_by=value_key))
 @example(["square", "sine"]).via("a plain word")
 @example(["inf"]).via("Hydra reads an unquoted inf as a float")
 @example(["True"]).via("Hydra reads an unquoted True as a bool")

@@ -69,7 +69,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             if args.dry_run:
                 return dry_run_command(args.overrides, config_dirs)
             with orderly_signals():
-                return run_command(args.overrides, config_dirs, argv, rerun_stale=args.rerun_stale, force=args.force)
+                return run_command(args.overrides, config_dirs, argv, args)
         args = parser.parse_args(argv)
         if args.command == "list":
             return list_command(args.config_dir, args.pattern)
@@ -118,6 +118,7 @@ def run_parser() -> argparse.ArgumentParser:
     run.add_argument("--multirun", "-m", action="store_true", help="accepted from Hydra habit: run always sweeps")
     run.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     run.add_argument("--force", action="store_true", help="replace finished runs whose config the overrides change")
+    run.add_argument("--allow-large", action="store_true", help="plan a sweep of more than 100,000 runs")
     run.add_argument("overrides", nargs="*", help="Hydra overrides: study=NAME, key=value, key=a,b,c")
     return run
 
@@ -168,13 +169,12 @@ def list_command(config_dirs: list[Path], pattern: str = "") -> int:
     return 0
 
 
-def run_command(
-    overrides: list[str], config_dirs: list[Path], argv: list[str], rerun_stale: bool = False, force: bool = False
-) -> int:
+def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str], flags: argparse.Namespace) -> int:
     """Plan and validate the sweep, run it through Hydra, aggregate the study folder, print the claims."""
     from bioswim.study_runner import StudyRunner
 
-    outcome, study_dir = StudyRunner(config_dirs, rerun_stale, force).run(overrides, ["bioswim", *argv])
+    runner = StudyRunner(config_dirs, flags.rerun_stale, flags.force, flags.allow_large)
+    outcome, study_dir = runner.run(overrides, ["bioswim", *argv])
     print_outcome(study_dir, outcome)
     return 0 if outcome.all_ok() else 1
 

@@ -21,6 +21,7 @@ from bioswim.sweep.compose import JobComposer, parse_all, parse_override
 from bioswim.sweep.hydra_private import BasicSweeper, get_overrides_dirname
 from bioswim.sweep.study_spec import StudySpec, find_study, hydra_value, load_study
 from bioswim.sweep.study_targets import check_targets
+from bioswim.sweep.sweep_size import check_sweep_values
 
 GROUPS = ("robot", "task", "algo", "evaluate", "profile")
 NAME_MAX = 255  # bytes in one file or folder name (Linux's ext4, XFS, tmpfs; macOS's APFS)
@@ -78,10 +79,11 @@ def parse_overrides(args: list[str]) -> list[Override]:
     return parsed
 
 
-def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) -> SweepPlan:
+def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, allow_large: bool = False) -> SweepPlan:
     """The sweep that `bioswim run` will launch: study selections, fixed overrides, sweep, then the user's.
 
-    Every job is validated unless `validate` is False (then `plan.validate` must run before the launch).
+    Every job is validated unless `validate` is False (then `plan.validate` must run before the launch); more
+    than `sweep_size.MAX_RUNS` runs are refused unless `allow_large`.
     """
     user = parse_overrides(args)
     by_key = {o.key_or_group: o for o in user}
@@ -112,9 +114,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True) 
     overrides = list(lines.values())
     parsed = parse_overrides(overrides)
     swept = set(study.sweep_overrides()) | {o.key_or_group for o in parsed if o.is_sweep_override()}
-    for o in parsed:
-        if o.is_sweep_override() and not list(o.sweep_string_iterator()):
-            raise ConfigError(f"{o.key_or_group}: the sweep has no values; give at least one")
+    check_sweep_values(parsed, allow_large)
     # Hydra composes a multirun's primary config with the groups' defaults, not the swept entries: a value
     # for a swept group's key that the default entry lacks (task.episode_steps with task=a,b) is force-added
     # there (++), as each job has it

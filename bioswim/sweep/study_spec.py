@@ -12,6 +12,7 @@ from bioswim.analysis.statistics import OPERATORS
 from bioswim.config import STUDIES_DIR
 from bioswim.errors import ConfigError
 from bioswim.files import read_yaml
+from bioswim.sweep.sweep_size import repeated
 
 Scalar = str | int | float | bool
 SMOKE = "smoke"
@@ -94,6 +95,9 @@ def check_sweep(sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
     for key, values in sweep.items():
         if not values:
             raise ValueError(f"sweep of {key} has no values; give at least one")
+        twice = repeated(values)
+        if twice is not None:
+            raise ValueError(f"sweep of {key} gives {twice!r} twice; give each value once")
     if "seed" in sweep:
         raise ValueError("seeds are given as `seeds: [...]`, not in the sweep")
     return sweep

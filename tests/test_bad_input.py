@@ -68,6 +68,12 @@ OVERRIDE_CASES = {
     ),
     "zero_frequency": (["study=fish_speed", "algo.frequency_hz=0"], ["algo.frequency_hz", "greater than 0"]),
     "negative_frequency": (["study=fish_speed", "algo.frequency_hz=-1"], ["algo.frequency_hz", "greater than 0"]),
+    "interval_sweep": (  # found by tests/test_hostile_inputs.py: Hydra cannot list it (a traceback)
+        ["study=fish_speed", "algo.frequency_hz=interval(0,1)"],
+        ["algo.frequency_hz", "interval(...)", "range(start,stop,step)"],
+    ),
+    "group_chosen_by_a_number": (["study=fish_speed", "robot=0"], ["robot=0", "by its name"]),  # the harness's too
+    "group_deleted": (["study=fish_speed", "~robot"], ["~robot", "robot=NAME"]),
     "repeated_sweep_value": (  # each value would run twice and duplicate its summary rows
         ["study=fish_speed", "algo.frequency_hz=1,2,1.0"],
         ["algo.frequency_hz", "given twice"],

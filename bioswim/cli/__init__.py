@@ -89,7 +89,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale, args.force)
         return report_command(args.path)
     except ConfigError as exc:
-        print(f"bioswim: error: {exc}", file=sys.stderr)
+        print(f"bioswim: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except StudyInterrupted as stop:
         print(f"bioswim: {stop}", file=sys.stderr)
@@ -97,6 +97,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt as stop:  # a command without a sweep (list, report, fit, render): no traceback
         print("bioswim: interrupted", file=sys.stderr)
         return 143 if isinstance(stop, Terminated) else 130
+
+
+def one_line(text: str) -> str:
+    """The text with each unprintable character (a line break, a tab, a control code) escaped: one line."""
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)
 
 
 def run_parser() -> argparse.ArgumentParser:

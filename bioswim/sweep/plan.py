@@ -8,7 +8,7 @@ from pathlib import Path
 
 from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
-from hydra.core.override_parser.types import Override
+from hydra.core.override_parser.types import ChoiceSweep, Override, RangeSweep
 from hydra.errors import ConfigCompositionException, HydraException, MissingConfigException, OverrideParseException
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
@@ -86,6 +86,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
     than `sweep_size.MAX_RUNS` runs are refused unless `allow_large`.
     """
     user = parse_overrides(args)
+    check_group_choices(user)
     by_key = {o.key_or_group: o for o in user}
     if "study" not in by_key:
         raise ConfigError("study is required: bioswim run study=NAME [overrides]  (see `bioswim list`)")
@@ -155,6 +156,20 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
     return plan
 
 
+def check_group_choices(user: list[Override]) -> None:
+    """A config group (robot, task, algo, evaluate, profile) is chosen by name, and never deleted."""
+    for override in user:
+        group = override.key_or_group
+        if group not in GROUPS or override.package:
+            continue
+        if override.is_delete():
+            raise ConfigError(f"~{group}: a study needs its {group}; choose another with {group}=NAME")
+        value = override.value()
+        chosen = value.list if isinstance(value, ChoiceSweep) else [value]
+        if isinstance(value, RangeSweep) or not all(isinstance(choice, str) for choice in chosen):
+            raise ConfigError(f"{override.input_line}: choose a {group} by its name (conf/{group}/)")
+
+
 def profile_overrides(profile: str, config_dirs: list[Path]) -> dict[str, str]:
     """The profile's conf entry (conf/profile/NAME.yaml); a profile only a study defines takes full's, renamed."""
     if any((folder / "profile" / f"{profile}.yaml").is_file() for folder in [CONF_DIR, *config_dirs]):
@@ -220,6 +235,8 @@ def _primary_config(parsed: list[Override], hydra_overrides: list[str], config_d
             return compose("config", overrides=_searchpath(config_dirs) + hydra_overrides + choices)
     except MissingConfigException as exc:
         raise ConfigError(_missing_config_message(exc, config_dirs)) from None
+    except (ConfigCompositionException, OmegaConfBaseException, HydraException) as exc:
+        raise ConfigError(str(exc).splitlines()[0]) from None
     finally:
         GlobalHydra.instance().clear()
 

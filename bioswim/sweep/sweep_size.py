@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from hydra.core.override_parser.types import ChoiceSweep, Override, RangeSweep
+from hydra.core.override_parser.types import ChoiceSweep, IntervalSweep, Override, RangeSweep
 
 from bioswim.errors import ConfigError
 
@@ -24,7 +24,11 @@ def sweep_length(override: Override) -> int:
         return max(0, math.ceil(span - 1e-12))
     if isinstance(value, ChoiceSweep):
         return len(value.list)
-    return sum(1 for _ in override.sweep_string_iterator())  # a glob or an interval: Hydra lists it
+    kind = "interval(...)" if isinstance(value, IntervalSweep) else "glob(...)"  # the sweeps Hydra cannot list
+    raise ConfigError(
+        f"{override.key_or_group}: bioswim's sweeper runs every value, so a {kind} sweep has none to run; "
+        "give a list (a,b,c) or range(start,stop,step)"
+    )
 
 
 def value_key(value: Any) -> tuple[str, Any]:

@@ -1,10 +1,11 @@
 """The hexapod's terrain walk (seed 002): spec conformance, the reward, the cross-evaluation."""
 
+import mujoco
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from bioswim.entries import make_reference, make_task
+from bioswim.entries import make_reference, make_robot, make_task
 from bioswim.tasks.terrain_walk import TerrainWalk
 
 
@@ -45,3 +46,15 @@ def test_cross_evaluation_walks_every_terrain_and_restores_the_trained_one():
     assert np.all(table["train_roughness_h"] == trained[0])
     assert set(summary) == {"distance_on_0h_m", "distance_on_1h_m"}
     assert (env.robot.terrain_roughness_h, env.robot.terrain_seed) == trained
+
+
+def test_a_walk_ends_at_the_fields_edge_before_it_falls_off():
+    """On the first 10 m field a learned gait walked off its end and fell (diverged): the walk ends at the edge."""
+    robot = make_robot("hexapod", arena_length_m=2.0, start_margin_m=0.5)
+    task = make_task("terrain_walk", robot)
+    task.reset(seed=0)
+    assert not robot.is_off_field()
+    robot.data.qpos[0] = robot.arena_length_m / 2 - robot.footprint_half_m[0] + 0.01  # a step from the edge
+    mujoco.mj_forward(robot.model, robot.data)
+    _, _, terminated, truncated, _ = task.step(np.zeros(robot.joint_count, dtype=np.float32))
+    assert robot.is_off_field() and terminated and not truncated

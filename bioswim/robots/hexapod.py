@@ -240,6 +240,11 @@ class Hexapod(BindsViews):
         """Whether the body's up axis tilts more than `flip_tilt_deg` from world up."""
         return bool(self._body_xmat[8] < self._cos_flip)
 
+    def is_off_field(self) -> bool:
+        """Whether the body's centre is within a footprint of the field's edge, where the ground ends."""
+        (x, y), (hx, hy) = self._qpos[0:2], self.footprint_half_m
+        return bool(abs(x) > self.arena_length_m / 2 - hx or abs(y) > self.arena_width_m / 2 - hy)
+
     def forward_distance(self) -> float:
         """Distance the body's centre moved along world x since reset (m)."""
         return float(self._qpos[0]) - self._start_x

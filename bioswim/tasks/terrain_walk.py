@@ -6,7 +6,8 @@ Action: the 18 joint angular velocities over their limit, in [−1, 1]. Reward (
     r = (x_t − x_{t−1}) + 0.001 (γ1 C1 + γ2 C2 + γ3 C3),   one γ_i = 1 (the case that holds), the others 0
 
 with C2 the tripod case (exactly 3 legs lifted, rewarded), C3 more than 3 legs lifted (penalized) and C1 any other
-case; the three values are config. The episode ends when the body flips, or after `episode_steps`.
+case; the three values are config. The episode ends when the body flips or reaches the field's edge (within a
+footprint of it, where a foot would step off the ground), or after `episode_steps`.
 """
 
 from __future__ import annotations
@@ -79,7 +80,8 @@ class TerrainWalk(gym.Env):
         self._last_x = x
         self._count += 1
         info = {"legs_lifted": lifted, "x_m": x}
-        return observation, float(reward), robot.is_flipped(), self._count >= self.episode_steps, info
+        ended = robot.is_flipped() or robot.is_off_field()  # flipped, or at the field's end: it would fall off
+        return observation, float(reward), ended, self._count >= self.episode_steps, info
 
     def joint_angles_in(self, observation: np.ndarray) -> np.ndarray:
         """The 18 joint angles (rad, `JOINTS` order) within an observation of this task."""

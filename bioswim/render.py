@@ -59,8 +59,13 @@ def render_run(
 
     out.parent.mkdir(parents=True, exist_ok=True)
     frame_s = every * task.control_dt_s
-    if out.suffix.lower() == ".mp4":
-        iio.imwrite(out, np.stack(grabber.frames), fps=1.0 / frame_s)
-    else:
-        iio.imwrite(out, np.stack(grabber.frames), duration=1000.0 * frame_s, loop=0)
+    partial = out.with_name(f".{out.stem}.partial{out.suffix}")  # written whole, then renamed: never half a file
+    try:
+        if out.suffix.lower() == ".mp4":
+            iio.imwrite(partial, np.stack(grabber.frames), fps=1.0 / frame_s)
+        else:
+            iio.imwrite(partial, np.stack(grabber.frames), duration=1000.0 * frame_s, loop=0)
+        partial.replace(out)
+    finally:
+        partial.unlink(missing_ok=True)
     return len(grabber.frames), 1.0 / frame_s, task.control_dt_s

@@ -48,3 +48,14 @@ def test_fit_synthesize_refuses_a_noise_that_is_not_a_finite_non_negative_number
     assert main(["fit", "synthesize", "--out", str(tmp_path / "syn"), "--noise-deg", noise]) == 2
     assert "--noise-deg" in capsys.readouterr().err
     assert not (tmp_path / "syn").exists()
+
+
+def test_render_refuses_an_out_under_a_file_or_that_is_a_folder(tmp_path, capsys):
+    """D11 of issue 23: `--out FILE/x.gif` ended in a traceback."""
+    (tmp_path / "taken").write_text("a file")
+    for out in (tmp_path / "taken" / "x.gif", tmp_path / "taken" / "deeper" / "x.gif", tmp_path / "folder.gif"):
+        if out.name == "folder.gif":
+            out.mkdir()
+        assert main(["render", str(tmp_path), "--out", str(out)]) == 2
+        assert "is not a folder to write the file into" in capsys.readouterr().err
+    assert (tmp_path / "taken").read_text() == "a file"

@@ -52,6 +52,7 @@ def test_render_writes_one_frame_per_subsampled_step(tmp_path):
 
     frames = iio.imread(out)
     assert frames.shape == (10.0 * 50 // 5, 160, 480, 3)  # 10 s episode at 50 Hz, every 5th step
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["episode.gif", "study"]  # written whole: no partial file
 
 
 def test_render_of_a_folder_that_is_not_a_run_is_bad_input(tmp_path, capsys):

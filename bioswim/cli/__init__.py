@@ -230,6 +230,9 @@ def render_command(run_dir: Path, out: Path | None, fps: float) -> int:
         raise ConfigError(f"--out {out}: give a .gif or .mp4 file")
     if not (math.isfinite(fps) and FPS_RANGE[0] <= fps <= FPS_RANGE[1]):
         raise ConfigError(f"--fps {fps:g}: must be from {FPS_RANGE[0]:g} to {FPS_RANGE[1]:g}")
+    blocking = next((folder for folder in out.parents if folder.exists()), None)
+    if out.is_dir() or (blocking is not None and not blocking.is_dir()):
+        raise ConfigError(f"--out {out}: {out if out.is_dir() else blocking} is not a folder to write the file into")
     frames, written, control_dt_s = render_run(run_dir, out, fps=fps)
     capped = f" (one frame per {control_dt_s:g}-s control step at most: --fps {fps:g} cannot be met)"
     print(f"{out}: {frames} frames at {written:.3g} fps{capped if written < 0.99 * fps else ''}")

@@ -74,6 +74,8 @@ OVERRIDE_CASES = {
     ),
     "group_chosen_by_a_number": (["study=fish_speed", "robot=0"], ["robot=0", "by its name"]),  # the harness's too
     "group_deleted": (["study=fish_speed", "~robot"], ["~robot", "robot=NAME"]),
+    "episode_of_a_lifetime": (["study=fish_speed", "task.episode_s=1e12"], ["task.episode_s", "3600"]),
+    "phase_beyond_a_turn": (["study=fish_speed", "algo.phase_deg=1e308"], ["algo.phase_deg", "360"]),
     "repeated_sweep_value": (  # each value would run twice and duplicate its summary rows
         ["study=fish_speed", "algo.frequency_hz=1,2,1.0"],
         ["algo.frequency_hz", "given twice"],

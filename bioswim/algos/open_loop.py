@@ -32,7 +32,7 @@ class Waveform:
         *,
         waveform: Shape,
         frequency_hz: Annotated[float, Field(gt=0, le=100)],
-        phase_deg: float,
+        phase_deg: Annotated[float, Field(ge=-360, le=360)],
     ) -> None:
         self.waveform = waveform
         self.frequency_hz = frequency_hz
@@ -68,7 +68,7 @@ class WaveformSweep:
         *,
         waveforms: list[Shape],
         frequencies_hz: list[Annotated[float, Field(gt=0, le=100)]],
-        phase_deg: float,
+        phase_deg: Annotated[float, Field(ge=-360, le=360)],
     ) -> None:
         self.points = [(shape, frequency) for shape in waveforms for frequency in frequencies_hz]
         self.phase_deg = phase_deg

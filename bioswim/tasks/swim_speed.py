@@ -11,7 +11,7 @@ from pydantic import Field
 
 from bioswim.errors import ConfigError
 from bioswim.robots.fish_ode import FishODE
-from bioswim.tasks.control_steps import command_times, control_times, substeps
+from bioswim.tasks.control_steps import EpisodeLength, command_times, control_times, substeps
 from bioswim.tasks.fish_drawing import FishDrawing
 from bioswim.tasks.gait_metrics import bang_bang_fraction, dominant_frequency, mean_speed
 
@@ -62,7 +62,7 @@ class SwimSpeed(gym.Env):
         *,
         amplitude_deg: Annotated[float, Field(gt=0)],
         control_dt_s: Positive,
-        episode_s: Positive,
+        episode_s: EpisodeLength,
         transient_s: Annotated[float, Field(ge=0)],
         reward_window_s: Positive,
         record_interval_s: Positive,

@@ -15,7 +15,7 @@ from pydantic import Field
 
 from bioswim.errors import ConfigError
 from bioswim.robots.divergence import Diverged
-from bioswim.tasks.control_steps import command_times, control_times, substeps
+from bioswim.tasks.control_steps import EpisodeLength, command_times, control_times, substeps
 from bioswim.tasks.gait_metrics import dominant_frequency, fundamental, is_backward_travelling_wave, mean_speed
 
 Positive = Annotated[float, Field(gt=0)]
@@ -30,7 +30,7 @@ class UBotSwim(gym.Env):
         self,
         robot,
         *,
-        episode_s: Positive,
+        episode_s: EpisodeLength,
         measure_s: Positive,
         control_dt_s: Positive,
         speed_bound_m_s: Positive,

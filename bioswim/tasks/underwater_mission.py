@@ -14,7 +14,7 @@ from pydantic import Field
 class UnderwaterMission:
     """The robot in the water and the mission's time limit."""
 
-    def __init__(self, robot, *, duration_s: Annotated[float, Field(gt=0)]) -> None:
+    def __init__(self, robot, *, duration_s: Annotated[float, Field(gt=0, le=3600)]) -> None:
         self.robot = robot
         self.duration_s = duration_s
 

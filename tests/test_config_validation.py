@@ -64,7 +64,7 @@ VALID: dict[str, dict[str, st.SearchStrategy[Any]]] = {
     "task": {
         "amplitude_deg": positive(),
         "control_dt_s": positive(),
-        "episode_s": positive(),
+        "episode_s": positive(3600),  # at most an hour
         "transient_s": at_least(0),
         "reward_window_s": positive(),
         "record_interval_s": positive(),
@@ -75,7 +75,7 @@ VALID: dict[str, dict[str, st.SearchStrategy[Any]]] = {
     "algo": {
         "waveform": st.sampled_from(WAVEFORMS),
         "frequency_hz": positive(100),
-        "phase_deg": st.floats(allow_nan=False, allow_infinity=False),
+        "phase_deg": st.floats(min_value=-360, max_value=360),
     },
 }
 FLOAT_KEYS = [

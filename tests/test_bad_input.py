@@ -73,6 +73,7 @@ OVERRIDE_CASES = {
         ["algo.frequency_hz", "interval(...)", "range(start,stop,step)"],
     ),
     "group_chosen_by_a_number": (["study=fish_speed", "robot=0"], ["robot=0", "by its name"]),  # the harness's too
+    "range_of_step_zero": (["study=fish_speed", "algo.frequency_hz=range(1,5,0)"], ["step of 0"]),
     "group_deleted": (["study=fish_speed", "~robot"], ["~robot", "robot=NAME"]),
     "episode_of_a_lifetime": (["study=fish_speed", "task.episode_s=1e12"], ["task.episode_s", "3600"]),
     "phase_beyond_a_turn": (["study=fish_speed", "algo.phase_deg=1e308"], ["algo.phase_deg", "360"]),

@@ -36,8 +36,8 @@ KEYS = [
 numbers = st.sampled_from(["0", "-1", "1e308", "-1e308", "1e-320", "nan", "inf", "-inf", "0x10", "1_000", "2.5"])
 words = st.sampled_from(["null", "true", "abc", "''", '""', "square", "exact", "[]", "{}", "[1,2]", "{a: 1}"])
 grammar = st.sampled_from(
-    ["range(0,3)", "range(5,1)", "choice(1,2)", "shuffle(1,2)", "interval(0,1)", "glob(*)", "${robot.mass_kg}",
-     "${nope}", "1,2", "1,1", "a,b", "'x,y'", "\\", "=", "${", "[", "]]"]
+    ["range(0,3)", "range(5,1)", "range(1,5,0)", "range(0,1,-1)", "choice(1,2)", "shuffle(1,2)", "interval(0,1)",
+     "glob(*)", "${robot.mass_kg}", "${nope}", "1,2", "1,1", "a,b", "'x,y'", "\\", "=", "${", "[", "]]"]
 )  # fmt: skip
 junk = st.text(alphabet=st.characters(blacklist_categories=("Cs",), blacklist_characters="\x00"), max_size=12)
 values = numbers | words | grammar | st.integers(-(2**70), 2**70).map(str) | st.floats().map(repr) | junk

@@ -20,6 +20,8 @@ def sweep_length(override: Override) -> int:
     """How many values a sweep override gives, without listing a range."""
     value = override.value()
     if isinstance(value, RangeSweep):
+        if value.step == 0:
+            raise ConfigError(f"{override.key_or_group}: range(...) with a step of 0 never ends; give another step")
         span = (value.stop - value.start) / value.step
         return max(0, math.ceil(span - 1e-12))
     if isinstance(value, ChoiceSweep):

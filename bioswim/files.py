@@ -61,11 +61,13 @@ def read_json(path: Path | str) -> Any:
         raise ConfigError(f"{path}: malformed JSON at line {exc.lineno}: {exc.msg}") from None
 
 
-def read_csv(path: Path | str, **options: Any):
-    """The file as a pandas DataFrame (UTF-8)."""
+def read_csv(path: Path | str, empty: str = "the file is empty", **options: Any):
+    """The file as a pandas DataFrame (UTF-8); a file with nothing in it is refused with `empty`."""
     import pandas as pd
 
     text = read_text(path)
+    if not text.strip():
+        raise ConfigError(f"{path}: {empty}")
     try:
         return pd.read_csv(io.StringIO(text), **options)
     except (pd.errors.ParserError, pd.errors.EmptyDataError) as exc:

@@ -85,3 +85,9 @@ def test_fit_robot(tmp_path):
     fit = bioswim(tmp_path, "fit", "drag", "syn/drag.csv", "--out", "fitted", "--robot", "robot.yaml")
     assert_one_line_error(fit, "robot.yaml")
     assert not (tmp_path / "fitted").exists()
+
+
+def test_an_empty_fit_table_is_named(tmp_path):
+    (tmp_path / "empty.csv").write_text("  \n")
+    with pytest.raises(ConfigError, match="empty.csv: the file is empty"):
+        read_csv(tmp_path / "empty.csv")

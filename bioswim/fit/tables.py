@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from bioswim.errors import ConfigError
-from bioswim.files import read_csv, read_text
+from bioswim.files import read_csv
 
 FIN_COLUMNS = ("run", "t", "phi_c_deg", "alpha_deg")
 THRUST_COLUMNS = ("frequency_hz", "alpha_max_deg", "thrust_n")
@@ -34,9 +34,7 @@ def read_table(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
     """The table with the required numeric columns; a ConfigError names a missing column or a bad cell."""
     if not Path(path).is_file():
         raise ConfigError(f"{path}: no such file")
-    if not read_text(path).strip():
-        raise ConfigError(f"{path}: the file is empty; expected columns {', '.join(columns)}")
-    table = read_csv(path)
+    table = read_csv(path, empty=f"the file is empty; expected columns {', '.join(columns)}")
     missing = [c for c in columns if c not in table.columns]
     if missing:
         raise ConfigError(f"{path}: missing column {missing[0]}; expected columns {', '.join(columns)}")

@@ -89,5 +89,5 @@ def test_fit_robot(tmp_path):
 
 def test_an_empty_fit_table_is_named(tmp_path):
     (tmp_path / "empty.csv").write_text("  \n")
-    with pytest.raises(ConfigError, match="empty.csv: the file is empty"):
+    with pytest.raises(ConfigError, match=r"empty\.csv: the file is empty"):
         read_csv(tmp_path / "empty.csv")

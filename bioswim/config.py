@@ -20,6 +20,7 @@ from omegaconf.errors import OmegaConfBaseException
 from pydantic import BaseModel, ConfigDict, ValidationError, create_model
 
 from bioswim.errors import ConfigError
+from bioswim.quantities import SEED_LIMIT
 
 COMPONENTS = ("robot", "task", "algo", "evaluate")
 OPTIONAL = {"evaluate"}  # a component a run may go without (conf/evaluate/none.yaml: no reference)
@@ -29,9 +30,6 @@ INJECTED = {"robot"}
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent
 CONF_DIR = PACKAGE_ROOT / "conf"
 STUDIES_DIR = PACKAGE_ROOT / "studies"
-
-
-SEED_LIMIT = 2**32  # numpy's global seed (np.random.seed) takes 0 ≤ seed < 2³²
 
 
 def check_config_dirs(config_dirs: list[Path]) -> list[Path]:

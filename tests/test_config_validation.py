@@ -21,6 +21,14 @@ from bioswim.config import (
     validate_run_config,
 )
 from bioswim.errors import ConfigError
+from bioswim.quantities import (
+    ANGLE_SPAN_MAX_DEG,
+    ANGULAR_SPEED_MAX_RAD_S,
+    DURATION_MAX_S,
+    MASS_MAX_KG,
+    RADIAN_SPAN_MAX,
+    SPEED_MAX_M_S,
+)
 
 SETTINGS = settings(max_examples=50, deadline=None)
 
@@ -48,26 +56,26 @@ def at_least(lower: float, upper: float = 1e6) -> st.SearchStrategy[float]:
 VALID: dict[str, dict[str, st.SearchStrategy[Any]]] = {
     "robot": {
         "fin_gain": positive(),
-        "servo_speed_rad_s": positive(),
-        "servo_smoothing_rad": at_least(0.01),
-        "fin_natural_frequency_rad_s": positive(),
+        "servo_speed_rad_s": positive(ANGULAR_SPEED_MAX_RAD_S),
+        "servo_smoothing_rad": at_least(0.01, RADIAN_SPAN_MAX),
+        "fin_natural_frequency_rad_s": positive(ANGULAR_SPEED_MAX_RAD_S),
         "fin_damping": positive(),
         "thrust_coefficient": at_least(0),
         "drag_coefficient": positive(),
-        "mass_kg": positive(),
-        "flow_speed_m_s": at_least(0),
+        "mass_kg": positive(MASS_MAX_KG),
+        "flow_speed_m_s": at_least(0, SPEED_MAX_M_S),
         "command_limit_deg": positive(90),
         "timestep_s": positive(0.1),
         "integrator": st.sampled_from(["exact", "backward_euler", "semi_implicit_euler"]),
-        "speed_bound_m_s": positive(),
+        "speed_bound_m_s": positive(SPEED_MAX_M_S),
     },
     "task": {
-        "amplitude_deg": positive(),
-        "control_dt_s": positive(),
+        "amplitude_deg": positive(ANGLE_SPAN_MAX_DEG),
+        "control_dt_s": positive(DURATION_MAX_S),
         "episode_s": positive(3600),  # at most an hour
-        "transient_s": at_least(0),
-        "reward_window_s": positive(),
-        "record_interval_s": positive(),
+        "transient_s": at_least(0, DURATION_MAX_S),
+        "reward_window_s": positive(DURATION_MAX_S),
+        "record_interval_s": positive(DURATION_MAX_S),
         "action": st.sampled_from(["continuous", "discrete"]),
         "observation": st.sampled_from(["state", "pixels"]),
         "pixels": st.integers(16, 512),
@@ -265,7 +273,7 @@ def test_any_amplitude_within_the_servo_range_is_accepted(limit: float, fraction
 @given(positive(90), st.data())
 def test_any_amplitude_beyond_the_servo_range_is_rejected(limit: float, data: st.DataObject) -> None:
     amplitude = data.draw(
-        st.floats(min_value=limit, exclude_min=True, allow_nan=False, allow_infinity=False), label="amplitude"
+        st.floats(min_value=limit, max_value=ANGLE_SPAN_MAX_DEG, exclude_min=True, allow_nan=False), label="amplitude"
     )
     cfg = base_config()
     cfg.robot.command_limit_deg = limit

@@ -28,9 +28,18 @@ def test_a_reference_that_replays_a_policy_gets_the_runs_or_a_clear_error():
         policy_of_run(make_algo("waveform_sweep", waveforms=["square"], frequencies_hz=[1.0]), task, Path("."))
 
 
-def test_an_overflow_in_the_physics_is_a_diverged_run(tmp_path):
-    """Also found by issue 23's review: a stiffness of 1e300 rad/s overflowed into a `failed` run."""
-    args = ["run", "study=fish_speed", "profile=smoke", "robot.fin_natural_frequency_rad_s=1e300"]
+def test_an_overflow_in_the_physics_is_a_diverged_run(tmp_path, monkeypatch):
+    """Also found by issue 23's review: a stiffness of 1e300 rad/s overflowed into a `failed` run.
+
+    That value is refused at plan time now (bioswim.quantities); an overflow inside the bounds is still `diverged`.
+    """
+    import bioswim.robots.fish_ode as fish_ode
+
+    def overflowing(*args, **kwargs):
+        raise OverflowError("(34, 'Numerical result out of range')")
+
+    monkeypatch.setattr(fish_ode.FishODE, "step", overflowing)
+    args = ["run", "study=fish_speed", "profile=smoke"]
     one_run = ["algo.waveform=square", "algo.frequency_hz=1.4", "task.amplitude_deg=40"]
     main([*args, *one_run, f"hydra.sweep.dir={tmp_path}"])
     statuses = {json.loads(p.read_text())["status"] for p in tmp_path.glob("runs/*/result.json")}

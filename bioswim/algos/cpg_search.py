@@ -21,8 +21,19 @@ from bioswim.control.matsuoka import MatsuokaCPG, cpg_parameters
 from bioswim.errors import ConfigError
 from bioswim.evaluate.open_loop import ubot_batch
 from bioswim.learn.pgpe import PGPE
+from bioswim.quantities import (
+    COEFFICIENT_MAX,
+    EPISODES_MAX,
+    Coefficient,
+    CoefficientOrZero,
+    Duration,
+    DurationOrZero,
+    Episodes,
+    EpisodesOrZero,
+    SignedCoefficient,
+    Voltage,
+)
 
-Positive = Annotated[float, Field(gt=0)]
 LEARNED = "cpg.json"  # a run's final mean CPG (the paper's learned vector), for replaying its gait
 
 
@@ -38,26 +49,26 @@ class CPGSearch:
     def __init__(
         self,
         *,
-        initial_vector: list[float],
-        initial_std: list[Positive],
-        initial_spread: Annotated[float, Field(ge=0)],
-        samples: Annotated[int, Field(ge=2)],
-        max_episodes: Annotated[int, Field(ge=1)],
-        steady_swim_s: Annotated[float, Field(ge=0)],
-        tau_bounds_s: list[Positive],
-        adaptation: Positive,
-        inhibition: Positive,
-        voltage_gain_v: Positive,
-        std_floor: Positive,
-        warmup_episodes: Annotated[int, Field(ge=0)],
-        warmup_learning_rate: Positive,
-        learning_rate: Positive,
-        protective_learning_rate: Positive,
-        boost_variance: Positive,
-        stop_variance: Positive,
-        max_std_change: Annotated[float, Field(gt=1)],
-        max_mean_step: Positive,
-        reward_scale: Positive,
+        initial_vector: list[SignedCoefficient],
+        initial_std: list[Coefficient],
+        initial_spread: CoefficientOrZero,
+        samples: Annotated[int, Field(ge=2, le=EPISODES_MAX)],
+        max_episodes: Episodes,
+        steady_swim_s: DurationOrZero,
+        tau_bounds_s: list[Duration],
+        adaptation: Coefficient,
+        inhibition: Coefficient,
+        voltage_gain_v: Voltage,
+        std_floor: Coefficient,
+        warmup_episodes: EpisodesOrZero,
+        warmup_learning_rate: Coefficient,
+        learning_rate: Coefficient,
+        protective_learning_rate: Coefficient,
+        boost_variance: Coefficient,
+        stop_variance: Coefficient,
+        max_std_change: Annotated[float, Field(gt=1, le=COEFFICIENT_MAX)],
+        max_mean_step: Coefficient,
+        reward_scale: Coefficient,
     ) -> None:
         self.initial_vector = np.asarray(initial_vector, dtype=float)
         self.initial_std = np.asarray(initial_std, dtype=float)

@@ -12,6 +12,7 @@ from bioswim.fit.fin import fit_fin
 from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
 from bioswim.fit.tables import FinTrace
 from bioswim.fit.thrust_drag import fit_drag, fit_thrust
+from bioswim.quantities import DURATION_MAX_S, AngleSpanOrZero
 
 
 class FitRecovery:
@@ -25,8 +26,8 @@ class FitRecovery:
         self,
         *,
         values: dict[Literal["lambda", "Omega", "Delta", "omega0", "xi", "Ct", "Cd"], PositiveFloat] | None,
-        noise_deg: Annotated[float, Field(ge=0)],
-        duration_s: Annotated[float, Field(ge=4)],
+        noise_deg: AngleSpanOrZero,
+        duration_s: Annotated[float, Field(ge=4, le=DURATION_MAX_S)],
         substeps: Annotated[int, Field(ge=1, le=100)],
     ) -> None:
         self.values = {**PAPER_VALUES, **(values or {})}

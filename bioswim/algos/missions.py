@@ -14,9 +14,9 @@ from pydantic import Field
 
 from bioswim.control.guidance import PAPER_POINTS, sigmoid_curve, sigmoid_path
 from bioswim.control.hexapod_pilot import DepthPilot, PathPilot, point_errors
+from bioswim.quantities import Duration, DurationOrZero, Length, LengthOrZero, SignedCoefficient, Speed
 
-Positive = Annotated[float, Field(gt=0)]
-Gains = Annotated[list[float], Field(min_length=3, max_length=3)]
+Gains = Annotated[list[SignedCoefficient], Field(min_length=3, max_length=3)]
 # the paper's errors at A, B, C (seed 002): tracking (m) and heading (deg)
 PAPER_ERRORS = {"A": (0.030, 4.2), "B": (0.110, 3.4), "C": (0.060, 3.7)}
 
@@ -27,14 +27,14 @@ class PathMission:
     def __init__(
         self,
         *,
-        waypoint_spacing_m: Positive,
-        acceptance_radius_m: Positive,
-        speed_m_s: Positive,
+        waypoint_spacing_m: Length,
+        acceptance_radius_m: Length,
+        speed_m_s: Speed,
         yaw_gains: Gains | None,
         surge_gains: Gains | None,
         depth_gains: Gains | None,
-        hold_depth_m: Positive,
-        control_period_s: Positive,
+        hold_depth_m: Length,
+        control_period_s: Duration,
         along_track_fallback: bool,
     ) -> None:
         self.waypoints = sigmoid_path(spacing_m=waypoint_spacing_m)
@@ -77,12 +77,12 @@ class DepthMission:
         self,
         *,
         depth_gains: Gains | None,
-        start_depth_m: Annotated[float, Field(ge=0)],
-        dive_depth_m: Positive,
-        surface_depth_m: Annotated[float, Field(ge=0)],
-        dive_at_s: Annotated[float, Field(ge=0)],
-        surface_at_s: Positive,
-        control_period_s: Positive,
+        start_depth_m: LengthOrZero,
+        dive_depth_m: Length,
+        surface_depth_m: LengthOrZero,
+        dive_at_s: DurationOrZero,
+        surface_at_s: Duration,
+        control_period_s: Duration,
     ) -> None:
         options = {"depth_gains": tuple(depth_gains)} if depth_gains is not None else {}
         self.pilot = DepthPilot(

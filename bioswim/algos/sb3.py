@@ -5,11 +5,11 @@ from __future__ import annotations
 import copy
 import inspect
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Any
 
 import numpy as np
 import yaml
-from pydantic import ConfigDict, Field, PydanticSchemaGenerationError, TypeAdapter, ValidationError
+from pydantic import ConfigDict, PydanticSchemaGenerationError, TypeAdapter, ValidationError
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from bioswim.config import import_target
@@ -19,9 +19,8 @@ from bioswim.learn.callbacks import CheckpointEvery, PeriodicEvaluation, Trainin
 from bioswim.learn.checkpoint import Checkpoint
 from bioswim.learn.threaded_vec_env import ThreadedVecEnv
 from bioswim.learn.vec_env import BatchedVecEnv
+from bioswim.quantities import EnvSteps, EnvStepsOrZero, Workers
 
-PositiveInt = Annotated[int, Field(gt=0)]
-NonNegativeInt = Annotated[int, Field(ge=0)]
 NORMALIZER = "vecnormalize.pkl"  # SB3's VecNormalize statistics of a run trained with normalization
 # arguments of an SB3 algorithm that the learner sets itself, not from `hyperparameters`
 SET_BY_BIOSWIM = {"policy", "env", "seed", "device", "policy_kwargs", "tensorboard_log", "verbose", "_init_setup_model"}
@@ -35,18 +34,18 @@ class SB3Learner:
         *,
         algorithm: str,
         policy: str,
-        total_steps: PositiveInt,
-        eval_every_steps: PositiveInt,
-        n_envs: PositiveInt,
-        env_threads: PositiveInt,
+        total_steps: EnvSteps,
+        eval_every_steps: EnvSteps,
+        n_envs: Workers,
+        env_threads: Workers,
         hyperparameters: dict[str, Any] | None,
         policy_kwargs: dict[str, Any] | None,
-        torch_threads: PositiveInt,
+        torch_threads: Workers,
         progress_bar: bool,
         normalize_observations: bool,
         normalize_rewards: bool,
         device: str,
-        checkpoint_every_steps: NonNegativeInt | None,
+        checkpoint_every_steps: EnvStepsOrZero | None,
     ) -> None:
         self.algorithm = algorithm
         self.policy = policy

@@ -16,7 +16,7 @@ import numpy as np
 from numpy.lib.stride_tricks import as_strided
 from pydantic import Field
 
-Positive = Annotated[float, Field(gt=0)]
+from bioswim.quantities import Coefficient, Voltage
 
 # largest step, as a fraction of τ, at which ETD2 keeps the frequency within 1%
 MAX_STEP_OVER_TAU = 0.25
@@ -30,10 +30,10 @@ class MatsuokaCPG:
     def __init__(
         self,
         modules: Annotated[int, Field(ge=1)] = 4,
-        adaptation: Positive = 4.5,
-        inhibition: Positive = 3.0,
-        voltage_gain_v: Positive = 37.5,
-        voltage_limit_v: Positive = 12.0,
+        adaptation: Coefficient = 4.5,
+        inhibition: Coefficient = 3.0,
+        voltage_gain_v: Voltage = 37.5,
+        voltage_limit_v: Voltage = 12.0,
     ) -> None:
         # voltage_gain_v: coil volts per unit of output y1 − y2. A free oscillator's output peaks at ≈ 0.32 u, so
         # 37.5 V puts a unit stimulus (u* = u/τ ≈ 17 at the paper's 3.9 Hz) at the 12 V bound: larger stimuli

@@ -16,10 +16,10 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field
 
+from bioswim.quantities import Angle, Length, LengthOrZero, SignedLength
 from bioswim.robots.beaver import MIRROR
 
 Gait = Literal["synchronous", "alternate"]
-Positive = Annotated[float, Field(gt=0)]
 
 K_SYN = np.array([-3.2, 1.1, 3.4, -3.2, 1.1, 3.4, -0.8])  # eq. 18, degrees per action step
 K_ALTER = np.array([-3.2, 1.1, 3.4, 3.2, -1.1, -3.4, -0.8])  # eq. 19, degrees per action step
@@ -127,17 +127,17 @@ class PaddlingGait:
         *,
         gait: Gait,
         frequency_hz: Annotated[float, Field(gt=0, le=10)],
-        stroke_center_x_m: float,
-        stroke_center_y_m: Positive,
-        stroke_length_m: Positive,
-        stroke_height_m: Annotated[float, Field(ge=0)],
+        stroke_center_x_m: SignedLength,
+        stroke_center_y_m: Length,
+        stroke_length_m: Length,
+        stroke_height_m: LengthOrZero,
         kick_fraction: Annotated[float, Field(gt=0, lt=1)],
-        ankle_front_deg: float,
-        ankle_back_deg: float,
+        ankle_front_deg: Angle,
+        ankle_back_deg: Angle,
         ankle_flip_fraction: Annotated[float, Field(gt=0, le=1)],
-        tail_deg: float,
-        thigh_length_m: Positive,
-        calf_length_m: Positive,
+        tail_deg: Angle,
+        thigh_length_m: Length,
+        calf_length_m: Length,
     ) -> None:
         if gait not in ("synchronous", "alternate"):
             raise ValueError(f"unknown gait {gait!r}; allowed: synchronous, alternate")

@@ -16,6 +16,7 @@ from pydantic import Field
 from bioswim.control.waveform import unit_wave
 from bioswim.evaluate.episodes import best_loop, mean_over_episodes, run_episode, try_loops
 from bioswim.evaluate.open_loop import swim_episode
+from bioswim.quantities import SEED_LIMIT, CoefficientOrZero, Episodes, Seed
 from bioswim.tasks.base import Metrics, Policy, Tables
 
 Frequency = Annotated[float, Field(gt=0, le=100)]
@@ -91,7 +92,9 @@ class PlainGait(Reference):
 
     ROBOT_KEY = "web_fold_deg"  # the beaver: the plain gait is its paddling
 
-    def __init__(self, *, test_seeds: Annotated[list[Annotated[int, Field(ge=1)]], Field(min_length=1)]) -> None:
+    def __init__(
+        self, *, test_seeds: Annotated[list[Annotated[int, Field(ge=1, lt=SEED_LIMIT)]], Field(min_length=1)]
+    ) -> None:
         self.test_seeds = list(test_seeds)
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:
@@ -136,9 +139,9 @@ class Terrains(Reference):
     def __init__(
         self,
         *,
-        roughness_h: Annotated[list[Annotated[float, Field(ge=0)]], Field(min_length=1)],
-        episodes: Annotated[int, Field(ge=1)],
-        first_seed: Annotated[int, Field(ge=0)],
+        roughness_h: Annotated[list[CoefficientOrZero], Field(min_length=1)],
+        episodes: Episodes,
+        first_seed: Seed,
     ) -> None:
         self.roughness_h = list(roughness_h)
         self.episodes = episodes

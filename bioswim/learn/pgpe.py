@@ -16,7 +16,7 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field
 
-Positive = Annotated[float, Field(gt=0)]
+from bioswim.quantities import COEFFICIENT_MAX, EPISODES_MAX, Coefficient, EpisodesOrZero
 
 
 def log_density_gradients(parameters: np.ndarray, mean: np.ndarray, std: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -45,17 +45,19 @@ class PGPE:
         self,
         initial_mean: Sequence[float] | np.ndarray,
         initial_std: float | Sequence[float] | np.ndarray,
-        samples: Annotated[int, Field(ge=2)] = 15,
-        std_floor: Positive = 1e-4,
-        warmup_episodes: Annotated[int, Field(ge=0)] = 6,  # episodes run at warmup_learning_rate
-        warmup_learning_rate: Positive = 0.5,  # nominal γ during the warm-up
-        learning_rate: Positive = 1.0,  # nominal γ after it, and during it when rewards vary little
-        protective_learning_rate: Positive = 0.2,  # warm-up γ when a step would take some σ below std_floor
-        boost_variance: Positive = 0.2,  # warm-up episodes below this normalized reward variance use learning_rate
-        stop_variance: Positive = 0.03,  # learning stops below this normalized reward variance
-        max_std_change: Annotated[float, Field(gt=1)] = 1.5,  # guard: σ changes by at most this factor an episode
-        max_mean_step: Positive = 2.0,  # guard: μ moves by at most this many σ an episode
-        reward_scale: Positive = 1.0,  # rewards are divided by this: the paper's unit (mm/s) for the thresholds
+        samples: Annotated[int, Field(ge=2, le=EPISODES_MAX)] = 15,
+        std_floor: Coefficient = 1e-4,
+        warmup_episodes: EpisodesOrZero = 6,  # episodes run at warmup_learning_rate
+        warmup_learning_rate: Coefficient = 0.5,  # nominal γ during the warm-up
+        learning_rate: Coefficient = 1.0,  # nominal γ after it, and during it when rewards vary little
+        protective_learning_rate: Coefficient = 0.2,  # warm-up γ when a step would take some σ below std_floor
+        boost_variance: Coefficient = 0.2,  # warm-up episodes below this normalized reward variance use learning_rate
+        stop_variance: Coefficient = 0.03,  # learning stops below this normalized reward variance
+        max_std_change: Annotated[
+            float, Field(gt=1, le=COEFFICIENT_MAX)
+        ] = 1.5,  # guard: σ changes by at most this factor an episode
+        max_mean_step: Coefficient = 2.0,  # guard: μ moves by at most this many σ an episode
+        reward_scale: Coefficient = 1.0,  # rewards are divided by this: the paper's unit (mm/s) for the thresholds
     ) -> None:
         self._mean = np.array(initial_mean, dtype=float)
         self._std = np.broadcast_to(np.asarray(initial_std, dtype=float), self._mean.shape).copy()

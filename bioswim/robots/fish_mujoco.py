@@ -18,12 +18,22 @@ import numpy as np
 from mujoco import rollout
 from pydantic import Field
 
+from bioswim.quantities import (
+    RADIAN_SPAN_MAX,
+    AngularSpeed,
+    Coefficient,
+    CoefficientOrZero,
+    Density,
+    InertiaOrZero,
+    Speed,
+    SpeedOrZero,
+    Torque,
+    ViscosityOrZero,
+)
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.mujoco_copy import BindsViews
 
 XML_PATH = Path(__file__).with_name("fish_mujoco.xml")
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
 STATE_SPEC = int(mujoco.mjtState.mjSTATE_FULLPHYSICS)
 ROOT, SERVO, FIN = 0, 1, 2  # dof (and qpos) indices: slide, tail joint 1, tail joint 2
 BATCH_STATE_BYTES = 256 * 2**20  # memory for the states of one rollout call; longer batches run in chunks
@@ -67,18 +77,18 @@ class FishMujoco(BindsViews):
     def __init__(
         self,
         *,
-        servo_stall_torque_nm: Positive,
-        servo_speed_rad_s: Positive,
-        servo_smoothing_rad: Annotated[float, Field(ge=0.01)],
-        servo_armature_kg_m2: NonNegative,
-        tail_stiffness_nm_per_rad: Positive,
-        tail_damping_nms_per_rad: NonNegative,
-        flow_speed_m_s: NonNegative,
-        water_density_kg_m3: Positive,
-        water_viscosity_pa_s: NonNegative,
+        servo_stall_torque_nm: Torque,
+        servo_speed_rad_s: AngularSpeed,
+        servo_smoothing_rad: Annotated[float, Field(ge=0.01, le=RADIAN_SPAN_MAX)],
+        servo_armature_kg_m2: InertiaOrZero,
+        tail_stiffness_nm_per_rad: Coefficient,
+        tail_damping_nms_per_rad: CoefficientOrZero,
+        flow_speed_m_s: SpeedOrZero,
+        water_density_kg_m3: Density,
+        water_viscosity_pa_s: ViscosityOrZero,
         command_limit_deg: Annotated[float, Field(gt=0, le=90)],
         timestep_s: Annotated[float, Field(gt=0, le=0.01)],
-        speed_bound_m_s: Positive,
+        speed_bound_m_s: Speed,
         threads: Annotated[int, Field(ge=1, le=64)],
     ) -> None:
         self.command_limit_rad = math.radians(command_limit_deg)

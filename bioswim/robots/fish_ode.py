@@ -26,10 +26,9 @@ import numpy as np
 from pydantic import Field
 from scipy.linalg import expm
 
+from bioswim.quantities import RADIAN_SPAN_MAX, AngularSpeed, Coefficient, CoefficientOrZero, Mass, Speed, SpeedOrZero
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.fish_ode_schemes import STEPS
-
-Positive = Annotated[float, Field(gt=0)]
 
 
 @dataclass(frozen=True)
@@ -76,19 +75,19 @@ class FishODE:
     def __init__(
         self,
         *,
-        fin_gain: Positive,
-        servo_speed_rad_s: Positive,
-        servo_smoothing_rad: Annotated[float, Field(ge=0.01)],
-        fin_natural_frequency_rad_s: Positive,
-        fin_damping: Positive,
-        thrust_coefficient: Annotated[float, Field(ge=0)],
-        drag_coefficient: Positive,
-        mass_kg: Positive,
-        flow_speed_m_s: Annotated[float, Field(ge=0)],
+        fin_gain: Coefficient,
+        servo_speed_rad_s: AngularSpeed,
+        servo_smoothing_rad: Annotated[float, Field(ge=0.01, le=RADIAN_SPAN_MAX)],
+        fin_natural_frequency_rad_s: AngularSpeed,
+        fin_damping: Coefficient,
+        thrust_coefficient: CoefficientOrZero,
+        drag_coefficient: Coefficient,
+        mass_kg: Mass,
+        flow_speed_m_s: SpeedOrZero,
         command_limit_deg: Annotated[float, Field(gt=0, le=90)],
         timestep_s: Annotated[float, Field(gt=0, le=0.1)],
         integrator: Literal["exact", "backward_euler", "semi_implicit_euler"],
-        speed_bound_m_s: Positive,
+        speed_bound_m_s: Speed,
     ) -> None:
         self.command_limit_rad = math.radians(command_limit_deg)
         self.mass_kg = mass_kg

@@ -17,6 +17,20 @@ import mujoco
 import numpy as np
 from pydantic import Field
 
+from bioswim.quantities import (
+    Angle,
+    AngularSpeed,
+    Coefficient,
+    CoefficientOrZero,
+    Force,
+    InertiaOrZero,
+    Length,
+    LengthOrZero,
+    Mass,
+    Seed,
+    Speed,
+    Torque,
+)
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.hexapod_model import (
     JOINTS,
@@ -31,10 +45,6 @@ from bioswim.robots.hexapod_model import (
 from bioswim.robots.mujoco_copy import BindsViews
 from bioswim.robots.terrain import fill_hfield, rugged_heights
 
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
-Degrees = Annotated[float, Field(ge=-180, le=180)]
-
 
 class Hexapod(BindsViews):
     """The amphibious hexapod on land: box body, six coxa-femur-tibia legs on velocity servos, an hfield (seed 002)."""
@@ -47,43 +57,43 @@ class Hexapod(BindsViews):
     def __init__(
         self,
         *,
-        mass_kg: Positive,
-        body_length_m: Positive,
-        body_width_m: Positive,
-        body_height_m: Positive,
-        coxa_length_m: Positive,
-        femur_length_m: Positive,
-        tibia_length_m: Positive,
-        leg_radius_m: Positive,
-        foot_radius_m: Positive,
-        coxa_mass_kg: Positive,
-        femur_mass_kg: Positive,
-        tibia_mass_kg: Positive,
-        standing_height_m: Positive,
-        servo_kv_nms_per_rad: Positive,
-        servo_force_limit_nm: Positive,
-        max_joint_speed_deg_s: Positive,
-        servo_armature_kg_m2: NonNegative,
-        coxa_min_deg: Degrees,
-        coxa_max_deg: Degrees,
-        femur_min_deg: Degrees,
-        femur_max_deg: Degrees,
-        tibia_min_deg: Degrees,
-        tibia_max_deg: Degrees,
-        friction: Positive,
-        contact_threshold_n: Positive,
+        mass_kg: Mass,
+        body_length_m: Length,
+        body_width_m: Length,
+        body_height_m: Length,
+        coxa_length_m: Length,
+        femur_length_m: Length,
+        tibia_length_m: Length,
+        leg_radius_m: Length,
+        foot_radius_m: Length,
+        coxa_mass_kg: Mass,
+        femur_mass_kg: Mass,
+        tibia_mass_kg: Mass,
+        standing_height_m: Length,
+        servo_kv_nms_per_rad: Coefficient,
+        servo_force_limit_nm: Torque,
+        max_joint_speed_deg_s: AngularSpeed,
+        servo_armature_kg_m2: InertiaOrZero,
+        coxa_min_deg: Angle,
+        coxa_max_deg: Angle,
+        femur_min_deg: Angle,
+        femur_max_deg: Angle,
+        tibia_min_deg: Angle,
+        tibia_max_deg: Angle,
+        friction: Coefficient,
+        contact_threshold_n: Force,
         flip_tilt_deg: Annotated[float, Field(gt=0, le=180)],
-        arena_length_m: Positive,
-        arena_width_m: Positive,
-        cell_m: Positive,
-        hfield_base_m: Positive,
-        terrain_roughness_h: NonNegative,
-        terrain_seed: Annotated[int, Field(ge=0)],
-        bump_size_m: Positive,
-        start_margin_m: Positive,
-        spawn_clearance_m: NonNegative,
+        arena_length_m: Length,
+        arena_width_m: Length,
+        cell_m: Length,
+        hfield_base_m: Length,
+        terrain_roughness_h: CoefficientOrZero,
+        terrain_seed: Seed,
+        bump_size_m: Length,
+        start_margin_m: Length,
+        spawn_clearance_m: LengthOrZero,
         timestep_s: Annotated[float, Field(gt=0, le=0.01)],
-        speed_bound_m_s: Positive,
+        speed_bound_m_s: Speed,
     ) -> None:
         dims = {name: value for name, value in locals().items() if name != "self"}  # the parameters, for the builders
         limits_deg = joint_ranges_deg(dims)

@@ -15,10 +15,18 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field
 
+from bioswim.quantities import (
+    CoefficientOrZero,
+    Force,
+    Inertia,
+    InertiaOrZero,
+    Mass,
+    MassOrZero,
+    SignedForce,
+    Speed,
+    Torque,
+)
 from bioswim.robots.divergence import Diverged
-
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
 
 
 def wrap_to_pi(angle: float) -> float:
@@ -35,32 +43,32 @@ class HexapodWater:
     def __init__(
         self,
         *,
-        mass_kg: Positive,
-        inertia_z_kg_m2: Positive,
-        added_mass_surge_kg: NonNegative,
-        added_mass_sway_kg: NonNegative,
-        added_mass_heave_kg: NonNegative,
-        added_inertia_yaw_kg_m2: NonNegative,
-        linear_damping_surge_n_s_m: NonNegative,
-        linear_damping_sway_n_s_m: NonNegative,
-        linear_damping_heave_n_s_m: NonNegative,
-        linear_damping_yaw_n_m_s: NonNegative,
-        quadratic_damping_surge_n_s2_m2: NonNegative,
-        quadratic_damping_sway_n_s2_m2: NonNegative,
-        quadratic_damping_heave_n_s2_m2: NonNegative,
-        quadratic_damping_yaw_n_m_s2: NonNegative,
-        thrust_limit_surge_n: Positive,
-        thrust_limit_sway_n: Positive,
-        thrust_limit_heave_n: Positive,
-        thrust_limit_yaw_n_m: Positive,
-        net_buoyancy_n: float,
+        mass_kg: Mass,
+        inertia_z_kg_m2: Inertia,
+        added_mass_surge_kg: MassOrZero,
+        added_mass_sway_kg: MassOrZero,
+        added_mass_heave_kg: MassOrZero,
+        added_inertia_yaw_kg_m2: InertiaOrZero,
+        linear_damping_surge_n_s_m: CoefficientOrZero,
+        linear_damping_sway_n_s_m: CoefficientOrZero,
+        linear_damping_heave_n_s_m: CoefficientOrZero,
+        linear_damping_yaw_n_m_s: CoefficientOrZero,
+        quadratic_damping_surge_n_s2_m2: CoefficientOrZero,
+        quadratic_damping_sway_n_s2_m2: CoefficientOrZero,
+        quadratic_damping_heave_n_s2_m2: CoefficientOrZero,
+        quadratic_damping_yaw_n_m_s2: CoefficientOrZero,
+        thrust_limit_surge_n: Force,
+        thrust_limit_sway_n: Force,
+        thrust_limit_heave_n: Force,
+        thrust_limit_yaw_n_m: Torque,
+        net_buoyancy_n: SignedForce,
         current_speed_m_s: Annotated[float, Field(ge=0, le=1)],
         current_heading_deg: Annotated[float, Field(ge=-360, le=360)] | None,
         thrust_ripple_fraction: Annotated[float, Field(ge=0, le=1)],
         paddle_frequency_hz: Annotated[float, Field(gt=0, le=20)],
         yaw_rate_noise_rad_s: Annotated[float, Field(ge=0, le=10)],
         timestep_s: Annotated[float, Field(gt=0, le=0.1)],
-        speed_bound_m_s: Positive,
+        speed_bound_m_s: Speed,
     ) -> None:
         self.mass_matrix = np.array(
             [

@@ -20,12 +20,11 @@ from mujoco import rollout as mj_rollout
 from pydantic import Field
 
 from bioswim.errors import ConfigError
+from bioswim.quantities import Coefficient, CoefficientOrZero, Length, Mass, Speed, Voltage
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.mujoco_copy import BindsViews
 from bioswim.robots.ubot_model import Chain, build_spec
 
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
 TailShape = Literal["rectangular", "inclined"]
 
 
@@ -49,27 +48,27 @@ class UBot(BindsViews):
         self,
         *,
         segment_count: Annotated[int, Field(ge=3, le=20)],
-        head_length_m: Positive,
-        body_length_m: Positive,
-        fin_length_m: Positive,
-        fin_flap_length_m: Positive,
-        height_m: Positive,
-        width_m: Positive,
-        mass_kg: Positive,
-        fin_mass_kg: Positive,
+        head_length_m: Length,
+        body_length_m: Length,
+        fin_length_m: Length,
+        fin_flap_length_m: Length,
+        height_m: Length,
+        width_m: Length,
+        mass_kg: Mass,
+        fin_mass_kg: Mass,
         tail_shape: TailShape,
         fin_incline_deg: Annotated[float, Field(ge=0, lt=90)],
         joint_limit_deg: Annotated[float, Field(gt=0, le=90)],
-        voltage_limit_v: Positive,
-        coil_gain_n_m_per_v: Positive,
-        skin_stiffness_n_m_per_rad: NonNegative,
-        skin_damping_n_m_s_per_rad: NonNegative,
-        fin_stiffness_n_m_per_rad: Positive,
-        fin_damping_n_m_s_per_rad: NonNegative,
-        drag_width_m: Positive,
+        voltage_limit_v: Voltage,
+        coil_gain_n_m_per_v: Coefficient,
+        skin_stiffness_n_m_per_rad: CoefficientOrZero,
+        skin_damping_n_m_s_per_rad: CoefficientOrZero,
+        fin_stiffness_n_m_per_rad: Coefficient,
+        fin_damping_n_m_s_per_rad: CoefficientOrZero,
+        drag_width_m: Length,
         added_mass: bool,
         timestep_s: Annotated[float, Field(gt=0, le=0.01)],
-        speed_bound_m_s: Positive,
+        speed_bound_m_s: Speed,
     ) -> None:
         self.check_config(
             {

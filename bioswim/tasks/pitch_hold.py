@@ -25,11 +25,21 @@ import numpy as np
 from pydantic import Field
 
 from bioswim.errors import ConfigError
+from bioswim.quantities import (
+    Angle,
+    AngleSpan,
+    AngleSpanOrZero,
+    Coefficient,
+    CoefficientOrZero,
+    Duration,
+    DurationOrZero,
+    EpisodeSteps,
+    EpisodeStepsOrZero,
+    Frequency,
+)
 from bioswim.tasks.control_steps import substeps
 from bioswim.tasks.pitch_disturbance import FlowDisturbance, Imu
 
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
 ACTIONS = 10  # the action loops of eq. 16
 HISTORY = 5  # steps of the reward's and pitch's history (eq. 13, 14) and of on_goal
 MOMENT_CYCLES = (2, 6)  # the plain gait's cycles from rest over which its paddling moment is measured
@@ -47,26 +57,26 @@ class PitchHold(gym.Env):
         robot,
         *,
         gait: Any,
-        band_deg: Positive,
-        goal_pitch_deg: float,
-        control_dt_s: Positive,
-        episode_steps: Annotated[int, Field(ge=1)],
-        stable_after_steps: Annotated[int, Field(ge=0)],
-        pitch_limit_deg: Positive,
-        action_authority: Positive,
+        band_deg: AngleSpan,
+        goal_pitch_deg: Angle,
+        control_dt_s: Duration,
+        episode_steps: EpisodeSteps,
+        stable_after_steps: EpisodeStepsOrZero,
+        pitch_limit_deg: AngleSpan,
+        action_authority: Coefficient,
         action_center: Annotated[float, Field(ge=0, le=ACTIONS - 1)],
         action_frame: Literal["servo", "leg"],
-        weight_pitch: NonNegative,
-        weight_reach: NonNegative,
-        weight_stroke: NonNegative,
-        weight_reward_trend: NonNegative,
-        weight_pitch_trend: NonNegative,
-        settle_s: NonNegative,
+        weight_pitch: CoefficientOrZero,
+        weight_reach: CoefficientOrZero,
+        weight_stroke: CoefficientOrZero,
+        weight_reward_trend: CoefficientOrZero,
+        weight_pitch_trend: CoefficientOrZero,
+        settle_s: DurationOrZero,
         initial_pitch_deg: Annotated[float, Field(ge=0, le=30)],
-        disturbance_ratio: NonNegative,
-        disturbance_correlation_s: Positive,
-        imu_noise_deg: NonNegative,
-        imu_rate_hz: Positive,
+        disturbance_ratio: CoefficientOrZero,
+        disturbance_correlation_s: Duration,
+        imu_noise_deg: AngleSpanOrZero,
+        imu_rate_hz: Frequency,
     ) -> None:
         self.robot, self.gait = robot, gait
         self.band_deg, self.goal_pitch_deg = band_deg, goal_pitch_deg

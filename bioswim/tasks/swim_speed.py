@@ -10,12 +10,11 @@ import numpy as np
 from pydantic import Field
 
 from bioswim.errors import ConfigError
+from bioswim.quantities import AngleSpan, Duration, DurationOrZero
 from bioswim.robots.fish_ode import FishODE
 from bioswim.tasks.control_steps import EpisodeLength, command_times, control_times, substeps
 from bioswim.tasks.fish_drawing import FishDrawing
 from bioswim.tasks.gait_metrics import bang_bang_fraction, dominant_frequency, mean_speed
-
-Positive = Annotated[float, Field(gt=0)]
 
 DISCRETE_COMMANDS = np.array([-1.0, 0.0, 1.0])  # action i of the discrete task commands φc = DISCRETE_COMMANDS[i] Φ
 
@@ -60,12 +59,12 @@ class SwimSpeed(gym.Env):
         self,
         robot: FishODE,
         *,
-        amplitude_deg: Annotated[float, Field(gt=0)],
-        control_dt_s: Positive,
+        amplitude_deg: AngleSpan,
+        control_dt_s: Duration,
         episode_s: EpisodeLength,
-        transient_s: Annotated[float, Field(ge=0)],
-        reward_window_s: Positive,
-        record_interval_s: Positive,
+        transient_s: DurationOrZero,
+        reward_window_s: Duration,
+        record_interval_s: Duration,
         action: Literal["continuous", "discrete"],
         observation: Literal["state", "state_command", "pixels"],
         pixels: Annotated[int, Field(ge=16, le=512)],

@@ -12,15 +12,13 @@ footprint of it, where a foot would step off the ground), or after `episode_step
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from pydantic import Field
 
+from bioswim.quantities import Duration, EpisodeSteps, SignedCoefficient
 from bioswim.tasks.control_steps import substeps
-
-Positive = Annotated[float, Field(gt=0)]
 
 
 class TerrainWalk(gym.Env):
@@ -33,12 +31,12 @@ class TerrainWalk(gym.Env):
         self,
         robot,
         *,
-        control_dt_s: Positive,
-        episode_steps: Annotated[int, Field(ge=1)],
-        other_legs_bonus: float,
-        tripod_bonus: float,
-        many_lifted_penalty: float,
-        gait_weight: float,
+        control_dt_s: Duration,
+        episode_steps: EpisodeSteps,
+        other_legs_bonus: SignedCoefficient,
+        tripod_bonus: SignedCoefficient,
+        many_lifted_penalty: SignedCoefficient,
+        gait_weight: SignedCoefficient,
     ) -> None:
         self.robot = robot
         self.control_dt_s = control_dt_s

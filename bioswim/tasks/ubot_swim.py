@@ -7,18 +7,16 @@ reward of a swim is the head's mean forward speed over its last `measure_s` seco
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from pydantic import Field
 
 from bioswim.errors import ConfigError
+from bioswim.quantities import Duration, Speed
 from bioswim.robots.divergence import Diverged
 from bioswim.tasks.control_steps import EpisodeLength, command_times, control_times, substeps
 from bioswim.tasks.gait_metrics import dominant_frequency, fundamental, is_backward_travelling_wave, mean_speed
-
-Positive = Annotated[float, Field(gt=0)]
 
 
 class UBotSwim(gym.Env):
@@ -31,9 +29,9 @@ class UBotSwim(gym.Env):
         robot,
         *,
         episode_s: EpisodeLength,
-        measure_s: Positive,
-        control_dt_s: Positive,
-        speed_bound_m_s: Positive,
+        measure_s: Duration,
+        control_dt_s: Duration,
+        speed_bound_m_s: Speed,
     ) -> None:
         self.robot = robot
         self.control_dt_s = control_dt_s

@@ -27,18 +27,29 @@ UMASK = os.umask(0o022)
 os.umask(UMASK)
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write text to path so that readers see either the old file or the whole new one, never a part."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+def write_atomic(path: Path, text: str | bytes) -> None:
+    """Write text (or bytes) to path so that readers see either the old file or the whole new one, never a part."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as error:
+        raise naming(error, path) from error
     try:
         os.fchmod(fd, 0o666 & ~UMASK)  # as open() would create it (mkstemp makes 0600)
-        with os.fdopen(fd, "w") as handle:
+        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as handle:
             handle.write(text)
         os.replace(tmp, path)
+    except OSError as error:
+        Path(tmp).unlink(missing_ok=True)
+        raise naming(error, path) from error
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def naming(error: OSError, path: Path) -> OSError:
+    """The error as one that names the file meant (a temporary file's failed write names none, or itself)."""
+    return error if error.errno is None else type(error)(error.errno, error.strerror, str(path))
 
 
 def config_hash(config: dict[str, Any]) -> str:

@@ -2,7 +2,7 @@
 
 `execute_run` is the Hydra task function: Hydra (or a launcher on another machine) calls it once per job
 with the job's composed config. A failing run does not end the sweep: its `result.json` says `failed` or
-`diverged` (only a record that cannot be written at all, a full disk say, escapes).
+`diverged`. A full disk does: it escapes, the run leaving no record, and the runner stops the sweep.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from bioswim.algos.base import Algo, PolicyAlgo
 from bioswim.config import build_component, import_target, validate_run_config
-from bioswim.errors import ConfigError
+from bioswim.errors import ConfigError, is_full_disk
 from bioswim.interrupts import interruptible
 from bioswim.learn import checkpoint
 from bioswim.provenance import code_version
@@ -136,6 +136,8 @@ def execute_run(cfg: DictConfig) -> str:
     except (Diverged, OverflowError, FloatingPointError) as exc:  # the physics left what floats can hold
         record.update(status="diverged", metrics={}, error=str(exc) or type(exc).__name__)
     except Exception as exc:  # a failing run is a result of the sweep, not the end of it
+        if is_full_disk(exc):  # but a full disk ends it: every run after it would fail alike
+            raise
         record.update(status="failed", metrics={}, error=f"{type(exc).__name__}: {exc}")
         write_atomic(run_dir / "error.log", traceback.format_exc())
     record["wall_s"] = time.perf_counter() - started

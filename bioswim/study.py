@@ -227,16 +227,30 @@ def run_commits(results: dict[str, dict[str, Any] | None]) -> dict[str, list[str
     return commits
 
 
-def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
-    """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder (into out_dir)."""
+def study_outcome(study_dir: Path) -> StudyOutcome:
+    """What a study folder's records say: its summary, claims, values and deviations; nothing is written."""
+    plan, spec, results, summary = study_records(study_dir)
+    return StudyOutcome(
+        spec, summary, check_claims(spec, summary), measure_values(spec, summary), plan["profile"],
+        study_deviations(spec), run_commits(results),
+    )  # fmt: skip
+
+
+def study_records(study_dir: Path) -> tuple[dict[str, Any], StudySpec, dict[str, Any], pd.DataFrame]:
+    """A study folder's plan, its study file (the copy in the folder), its runs' records and their summary."""
     if not (study_dir / PLAN).is_file() or not (study_dir / STUDY_COPY).is_file():
         raise ConfigError(f"{study_dir}: not a study folder (no {PLAN} and {STUDY_COPY}); run a study into it first")
     plan = read_plan(study_dir)
     spec = load_study(study_dir / STUDY_COPY, name=plan["study"])
+    results = read_results(study_dir, plan)
+    return plan, spec, results, collect(study_dir, results, plan.get("keys", []), spec.summary_rows, spec.columns)
+
+
+def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
+    """Write summary.csv, claims.json, figures/ and report.md from the records of a study folder (into out_dir)."""
+    plan, spec, results, summary = study_records(study_dir)
     out_dir = study_dir if out_dir is None else out_dir
     out_dir.mkdir(exist_ok=True)
-    results = read_results(study_dir, plan)
-    summary = collect(study_dir, results, plan.get("keys", []), spec.summary_rows, spec.columns)
     write_atomic(out_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
     write_atomic(out_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")

@@ -10,18 +10,20 @@ from __future__ import annotations
 import contextlib
 import inspect
 import json
+import os
 import sys
 import typing
 from collections.abc import Callable
 from pathlib import Path
 
 from bioswim.config import CONF_DIR, check_config_dirs, import_target
-from bioswim.errors import ConfigError, StudyInterrupted, Terminated
+from bioswim.errors import ConfigError, DiskFull, StudyInterrupted, Terminated, is_full_disk
 from bioswim.files import read_omegaconf
 from bioswim.interrupts import stop_if_requested
 from bioswim.lock import study_lock
 from bioswim.provenance import PROVENANCE, now, provenance
 from bioswim.records import (
+    RESULT,
     finished_config_hash,
     linked_run_folder,
     runs_replaced,
@@ -92,14 +94,23 @@ class StudyRunner:
             record = plan.sweep_dir / PROVENANCE
             write_atomic(record, json.dumps(provenance(command, started), indent=1) + "\n")
             try:
-                launch_hydra(plan.hydra_argv(), self.config_dirs_of(overrides)[:1])
-                stop_if_requested()  # a signal noted while forked workers ran to the end of their chunks
-            except KeyboardInterrupt as stop:  # the run under way leaves no record; what finished is aggregated
-                outcome = aggregate(plan.sweep_dir)
-                finished = int((outcome.runs()["status"] != "missing").sum())
-                raise StudyInterrupted(finished, len(plan.run_names), isinstance(stop, Terminated)) from None
-            write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
-            return aggregate(plan.sweep_dir), plan.sweep_dir
+                self.launch(plan, overrides)
+                write_atomic(record, json.dumps(provenance(command, started, now()), indent=1) + "\n")
+                return aggregate(plan.sweep_dir), plan.sweep_dir
+            except OSError as error:  # a full disk stops the sweep: each run after it would fail the same way
+                if not is_full_disk(error):
+                    raise
+                raise stopped_by_full_disk(plan, error) from None
+
+    def launch(self, plan: SweepPlan, overrides: list[str]) -> None:
+        """Run the sweep through Hydra; a Ctrl-C or SIGTERM aggregates what finished and raises StudyInterrupted."""
+        try:
+            launch_hydra(plan.hydra_argv(), self.config_dirs_of(overrides)[:1])
+            stop_if_requested()  # a signal noted while forked workers ran to the end of their chunks
+        except KeyboardInterrupt as stop:  # the run under way leaves no record; what finished is aggregated
+            outcome = aggregate(plan.sweep_dir)
+            finished = int((outcome.runs()["status"] != "missing").sum())
+            raise StudyInterrupted(finished, len(plan.run_names), isinstance(stop, Terminated)) from None
 
     def refuse_to_replace(self, plan: SweepPlan) -> None:
         """A ConfigError (nothing written) if the sweep would rerun finished runs with another config, unforced.
@@ -150,6 +161,18 @@ class StudyRunner:
                 }
             )
         return results, all_ok
+
+
+def stopped_by_full_disk(plan: SweepPlan, error: OSError) -> DiskFull:
+    """The stop of a sweep that filled the disk, once what finished is aggregated where space allows."""
+    finished = sum((plan.sweep_dir / "runs" / name / RESULT).is_file() for name in plan.run_names)
+    try:
+        aggregate(plan.sweep_dir)
+    except OSError as again:
+        if not is_full_disk(again):
+            raise
+        return DiskFull(error, finished, len(plan.run_names), summary_written=False)
+    return DiskFull(error, finished, len(plan.run_names), summary_written=True)
 
 
 def chosen_launcher(hydra_overrides: list[str]) -> tuple[str, str | None]:
@@ -214,9 +237,14 @@ def launch_hydra(hydra_argv: list[str], config_dirs: list[Path]) -> None:
 
     entry = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(execute_run)
     extra = ["--config-dir", str(config_dirs[0])] if config_dirs else []
-    saved = sys.argv
+    saved, full_error = sys.argv, os.environ.get("HYDRA_FULL_ERROR")
     sys.argv = ["bioswim", *extra, *hydra_argv]
+    os.environ["HYDRA_FULL_ERROR"] = "1"  # what escapes the runs (a full disk) reaches the runner, not Hydra's printout
     try:
         entry()
     finally:
         sys.argv = saved
+        if full_error is None:
+            os.environ.pop("HYDRA_FULL_ERROR", None)
+        else:
+            os.environ["HYDRA_FULL_ERROR"] = full_error

@@ -1,6 +1,9 @@
 """Faults under parallel runs: a killed joblib worker, two runs of one study at once, a full disk."""
 
+import errno
+import importlib
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -8,6 +11,7 @@ import sys
 import time
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from bioswim.cli import main
@@ -88,27 +92,75 @@ def test_two_runs_at_once_one_refused_the_records_intact(tmp_path):
     assert main(["report", str(folder)]) == 0  # every record readable, the study complete
 
 
-def test_a_full_disk_fails_the_run_cleanly_and_keeps_earlier_records(tmp_path, monkeypatch):
+FULL_DISK_PLACES = {  # where a write meets the full disk: bioswim's records of a run, Hydra's record of a job
+    "run records": "bioswim.run.write_series",
+    "hydra record": "hydra_plugins.bioswim_plugins.launcher._save_config",
+}
+
+
+def one_error_line(err: str) -> str:
+    """Stderr's one `bioswim: error:` line (asserting it is the only line, and no traceback)."""
+    progress = re.compile(r"bioswim: \d+/\d+ runs done")
+    lines = [line for line in err.splitlines() if line.strip() and not progress.fullmatch(line)]
+    assert "Traceback" not in err and len(lines) == 1 and lines[0].startswith("bioswim: error: "), err[-2000:]
+    return lines[0]
+
+
+@pytest.mark.parametrize("n_jobs", [1, 2])
+@pytest.mark.parametrize("place", sorted(FULL_DISK_PLACES))
+def test_a_full_disk_stops_the_study_in_one_line_and_a_rerun_resumes(tmp_path, monkeypatch, capsys, place, n_jobs):
+    """Issue 23: a full disk escaped as a 41-52-line traceback, and every run after it failed alike."""
+    sweep = ["study=fish_speed", "profile=smoke", f"hydra.launcher.n_jobs={n_jobs}"]
+    assert main(["run", *sweep, f"hydra.sweep.dir={tmp_path / 'whole'}"]) == 0
+    module, name = FULL_DISK_PLACES[place].rsplit(".", 1)
+    real = getattr(importlib.import_module(module), name)
+
+    def full_disk(*args):
+        if "frequency_hz=1.4" in str(args):
+            raise OSError(errno.ENOSPC, "No space left on device", next(str(a) for a in args if isinstance(a, Path)))
+        return real(*args)
+
+    monkeypatch.setattr(FULL_DISK_PLACES[place], full_disk)  # the forked workers inherit it
     folder = tmp_path / "study"
-    assert main(["run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={folder}"]) == 0
-    before = {p: p.read_bytes() for p in folder.glob("runs/*/result.json")}
-    import bioswim.records as records
+    capsys.readouterr()
+    assert main(["run", *sweep, f"hydra.sweep.dir={folder}"]) == 1
+    line = one_error_line(capsys.readouterr().err)
+    finished = sorted(path.parent.name for path in folder.glob("runs/*/result.json"))
+    assert f"no space left on device (writing {tmp_path}" in line
+    assert f": {len(finished)} of 9 runs finished and are kept (their summary is written)" in line
+    assert finished and not any("frequency_hz=1.4" in name for name in finished)  # the full disk wrote no record
+    summary = pd.read_csv(folder / "summary.csv")  # what finished, aggregated; the rest missing
+    assert sorted(summary["run"][summary["status"] == "ok"]) == finished
+    monkeypatch.undo()
+    assert main(["run", *sweep, f"hydra.sweep.dir={folder}"]) == 0
+    assert (folder / "summary.csv").read_bytes() == (tmp_path / "whole" / "summary.csv").read_bytes()
 
-    real = records.write_series
 
-    def full_disk(path, columns):
-        if "frequency_hz=1.4" in str(path.parent):
-            raise OSError(28, "No space left on device")
-        real(path, columns)
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 100 KiB file system (tmpfs) at tmp_path/disk, grown by calling the fixture's value; skipped without root."""
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=100k", "tmpfs", str(disk)],
+                                           capture_output=True).returncode != 0:  # fmt: skip
+        pytest.skip("mounting a small tmpfs needs root (CAP_SYS_ADMIN)")
+    try:
+        yield lambda size: subprocess.run(["mount", "-o", f"remount,size={size}", str(disk)], check=True)
+    finally:
+        subprocess.run(["umount", str(disk)], check=False)
 
-    monkeypatch.setattr("bioswim.run.write_series", full_disk)
-    replacing = ["run", "study=fish_speed", "profile=smoke", "task.episode_s=9", f"hydra.sweep.dir={folder}", "--force"]
-    assert main(replacing) == 1
-    failed = [p for p in folder.glob("runs/*/result.json") if '"failed"' in p.read_text()]
-    assert failed and all("No space left on device" in p.read_text() for p in failed)
-    assert set(before) == set(folder.glob("runs/*/result.json"))  # nothing lost, nothing half-written
-    for path in before:
-        assert path.read_text().startswith("{")  # each record whole JSON
+
+def test_a_really_full_disk_is_one_line_and_freeing_space_resumes_the_study(tmp_path, small_disk, capsys):
+    folder = tmp_path / "disk" / "study"
+    sweep = ["run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={folder}"]
+    assert main(sweep) == 1
+    line = one_error_line(capsys.readouterr().err)
+    assert "no space left on device (writing" in line and "rerun the same command to resume" in line
+    assert not list(folder.rglob("*.tmp"))  # no half-written temporary left behind
+    small_disk("8m")
+    assert main(sweep) == 0
+    assert main(["run", *sweep[1:3], f"hydra.sweep.dir={tmp_path / 'whole'}"]) == 0
+    assert (folder / "summary.csv").read_bytes() == (tmp_path / "whole" / "summary.csv").read_bytes()
 
 
 def test_provenance_is_recorded_in_the_study_folder(tmp_path):
@@ -173,26 +225,35 @@ def test_a_run_folder_that_is_a_link_is_refused_and_its_target_kept(tmp_path, li
     assert sorted(p.name for p in victim.iterdir()) == ["precious.txt"]
 
 
-def test_a_killed_parent_takes_its_forked_workers_with_it_and_frees_the_study(tmp_path):
-    """D1 of issue 23: workers outlived a SIGKILLed parent and held the study lock for good."""
-    sweep = ["study=fish_speed", "profile=smoke", "task.episode_s=100", "hydra.launcher.n_jobs=2"]
-    sweep.append("algo.frequency_hz=" + ",".join(f"{0.2 * i:.1f}" for i in range(1, 31)))
+KILLED_SWEEPS = {
+    "forked": ["task.episode_s=100", "hydra.launcher.n_jobs=2", "algo.frequency_hz=range(0.2,6.1,0.2)"],
+    # one chunk per worker of 1-s runs: a worker that outlived its parent would go on for seconds
+    "joblib": ["task.episode_s=3600", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2",
+               "hydra.launcher.chunks_per_worker=1", "algo.frequency_hz=range(0.5,3.5,0.5)"],
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("launcher", sorted(KILLED_SWEEPS))
+def test_a_killed_parent_takes_its_workers_with_it_and_frees_the_study(tmp_path, launcher):
+    """D1 of issue 23: workers outlived a SIGKILLed parent and held the study lock (forked) or ran on (loky)."""
+    sweep = ["study=fish_speed", "profile=smoke", *KILLED_SWEEPS[launcher]]
     command = [sys.executable, "-m", "bioswim.cli", "run", *sweep, f"hydra.sweep.dir={tmp_path}"]
     process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
-    while len(list(tmp_path.glob("runs/*/result.json"))) < 10 and time.monotonic() < deadline:
+    while len(list(tmp_path.glob("runs/*/result.json"))) < 2 and time.monotonic() < deadline:
         time.sleep(0.01)
     workers = children_of(process.pid)
-    assert len(workers) >= 2  # the forked workers (and the pool's helpers) are running
+    assert len(workers) >= 2  # the workers (and the pool's helpers) are running
     os.kill(process.pid, signal.SIGKILL)
     process.wait()
-    deadline = time.monotonic() + 10
+    deadline = time.monotonic() + 3
     while any(alive(pid) for pid in workers) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert [pid for pid in workers if alive(pid)] == []  # no worker left behind
     rerun = subprocess.run(command, capture_output=True, text=True, timeout=120)
     assert rerun.returncode == 0, rerun.stderr[-2000:]
-    assert len(list(tmp_path.glob("runs/*/result.json"))) == 90
+    runs = {"forked": 90, "joblib": 18}[launcher]
+    assert len(list(tmp_path.glob("runs/*/result.json"))) == runs
 
 
 def alive(pid: int) -> bool:

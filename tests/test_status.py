@@ -3,6 +3,8 @@
 import json
 import os
 import shutil
+import subprocess
+from pathlib import Path
 
 import pytest
 
@@ -91,3 +93,44 @@ def test_status_lists_a_corrupt_record_as_left_for_a_rerun(study, capsys):
     lines = capsys.readouterr().out.splitlines()
     assert "8 finished, 0 failed, 0 running, 1 left" in lines[0]
     assert any(line.startswith(f"  corrupt: {first.name}: result.json was edited") for line in lines)
+
+
+def files_of(folder):
+    return {path: path.read_bytes() for path in folder.rglob("*") if path.is_file()}
+
+
+def report_lines(capsys, folder) -> tuple[int, list[str], str]:
+    code = main(["report", str(folder)])
+    captured = capsys.readouterr()
+    return code, [line for line in captured.out.splitlines() if "HOLDS" in line or "FAILS" in line], captured.err
+
+
+def test_report_on_a_read_only_folder_shows_the_claims_and_writes_nothing(study, capsys, monkeypatch):
+    """Issue 23 (D12): a read-only study folder ended `report` in a traceback."""
+    expected, claims, _ = report_lines(capsys, study)
+    before = files_of(study)
+    real = os.access
+
+    def read_only_study(path, mode):
+        return False if mode == os.W_OK and Path(path) == study else real(path, mode)
+
+    monkeypatch.setattr(os, "access", read_only_study)
+    code, shown, err = report_lines(capsys, study)
+    assert (code, shown) == (expected, claims) and claims
+    assert err.strip() == f"bioswim: {study} is read-only: its claims are shown here, nothing is written"
+    assert files_of(study) == before
+
+
+def test_report_on_a_read_only_mount_writes_nothing(study, tmp_path, capsys):
+    mount = tmp_path / "read-only"
+    mount.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "--bind", "-o", "ro", str(study), str(mount)],
+                                           capture_output=True).returncode != 0:  # fmt: skip
+        pytest.skip("a read-only bind mount needs root (CAP_SYS_ADMIN)")
+    try:
+        before = files_of(study)
+        code, shown, err = report_lines(capsys, mount)
+        assert code in (0, 1) and shown and "is read-only" in err and "Traceback" not in err
+        assert files_of(study) == before
+    finally:
+        subprocess.run(["umount", str(mount)], check=False)

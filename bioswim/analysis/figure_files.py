@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from contextlib import contextmanager
 from contextvars import ContextVar
 from pathlib import Path
@@ -10,6 +11,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+
+from bioswim.records import write_atomic
 
 plt.rcParams["svg.fonttype"] = "none"  # SVG text stays text: searchable, and editable for a paper's figure
 
@@ -42,7 +45,10 @@ def save(fig, path: Path) -> None:
     fig.tight_layout()
     if CORNER_MARK.get():
         fig.text(0.995, 0.005, CORNER_MARK.get(), ha="right", va="bottom", fontsize=8, color="firebrick", alpha=0.8)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=DPI)
-    fig.savefig(path.with_suffix(".svg"))
-    plt.close(fig)
+    try:
+        for suffix, options in ((path.suffix, {"dpi": DPI}), (".svg", {})):
+            image = io.BytesIO()
+            fig.savefig(image, format=suffix.lstrip(".") or "png", **options)
+            write_atomic(path.with_suffix(suffix), image.getvalue())  # whole or not at all, a full disk too
+    finally:
+        plt.close(fig)

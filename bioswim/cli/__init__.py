@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from collections.abc import Sequence
 from importlib.metadata import version
 from pathlib import Path
 
 from bioswim.cli.fit_parser import add_fit_parser
-from bioswim.errors import ConfigError, StudyInterrupted, Terminated
+from bioswim.errors import ConfigError, DiskFull, StudyInterrupted, Terminated, full_disk_text, is_full_disk
 from bioswim.interrupts import orderly_signals
 
 USAGE = """\
@@ -94,6 +95,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except StudyInterrupted as stop:
         print(f"bioswim: {stop}", file=sys.stderr)
         return stop.exit_code
+    except DiskFull as stop:
+        print(f"bioswim: error: {one_line(str(stop))}", file=sys.stderr)
+        return stop.exit_code
+    except OSError as error:  # a full disk outside a sweep (report, fit, render): one line too
+        if not is_full_disk(error):
+            raise
+        print(f"bioswim: error: {one_line(full_disk_text(error))}; free some space and run it again", file=sys.stderr)
+        return 1
     except KeyboardInterrupt as stop:  # a command without a sweep (list, report, fit, render): no traceback
         print("bioswim: interrupted", file=sys.stderr)
         return 143 if isinstance(stop, Terminated) else 130
@@ -210,8 +219,13 @@ def report_command(path: Path) -> int:
     A study that is running keeps its own files: its partial report goes to PATH/partial/.
     """
     from bioswim.lock import lock_holder
-    from bioswim.study import aggregate
+    from bioswim.study import aggregate, study_outcome
 
+    if path.is_dir() and not os.access(path, os.W_OK):  # a read-only folder (or file system): read, write nothing
+        print(f"bioswim: {path} is read-only: its claims are shown here, nothing is written", file=sys.stderr)
+        outcome = study_outcome(path)
+        print_outcome(path, outcome, report=False)
+        return 0 if outcome.all_ok() else 1
     holder = lock_holder(path) if path.is_dir() else None
     out = None if holder is None else path / "partial"
     if out is not None:
@@ -257,7 +271,7 @@ def failure_lines(study_dir: Path, outcome) -> list[str]:
     return lines
 
 
-def print_outcome(study_dir: Path, outcome) -> None:
+def print_outcome(study_dir: Path, outcome, report: bool = True) -> None:
     """The profile, the runs that did not finish, the claims (the paper's, then bioswim's own), the report."""
     print(f"\n{outcome.spec.name} [profile {outcome.profile}: {outcome.spec.profile_description(outcome.profile)}]")
     print(f"{outcome.counts_text()} in {study_dir}")
@@ -267,4 +281,5 @@ def print_outcome(study_dir: Path, outcome) -> None:
     for claim in sorted(outcome.claims, key=lambda c: c["kind"] != "paper"):
         own = "  (bioswim's own check)" if claim["kind"] == "bioswim" else ""
         print(f"  {claim['verdict'].upper():<12}  {claim['id']:<{width}}  {claim['text']}{own}")
-    print(f"report: {study_dir / 'report.md'}")
+    if report:
+        print(f"report: {study_dir / 'report.md'}")

@@ -4,8 +4,10 @@ Hydra's own joblib launcher composes every job afresh in the worker (two full co
 milliseconds each: slower than running short runs in turn). This one hands joblib the jobs in a few chunks per
 worker, and each worker runs its chunk through bioswim's composer, which composes once per set of config-group
 choices. loky starts clean worker processes and notices one that dies: a worker killed mid-way ends the sweep
-with an error, the records already finished stay, and a rerun resumes. Each worker uses one torch thread unless
-the algo asks for more (`algo.torch_threads`), and joblib caps the BLAS threads of each at cores / n_jobs.
+with an error, the records already finished stay, and a rerun resumes. A worker ends itself within a fraction
+of a second of its parent's death (`watch_parent`), so a killed run leaves no worker writing into its folder.
+Each worker uses one torch thread unless the algo asks for more (`algo.torch_threads`), and joblib caps the
+BLAS threads of each at cores / n_jobs.
 `bioswim run` starts the workers (`JoblibLauncher.warm_up`) while it validates the sweep, so their start-up (a
 process and bioswim's imports each, about half a second) overlaps work the parent does anyway; the launch
 then finds them running (joblib reuses loky's executor).
@@ -16,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import os
 import threading
+import time
 import uuid
 from collections.abc import Iterator, Sequence
 from pathlib import Path
@@ -32,6 +35,7 @@ from hydra_plugins.bioswim_plugins.launcher import ContextLauncher, LocalLaunche
 
 
 def run_chunk_in_worker(
+    parent: int,
     launch_id: str,
     hydra_context: HydraContext,
     task_function: TaskFunction,
@@ -44,6 +48,7 @@ def run_chunk_in_worker(
     A worker keeps the composer of the launch it last worked for, so its later chunks compose nothing again.
     """
     global _WORKER
+    watch_parent(parent)
     if _WORKER is None or _WORKER[0] != launch_id:
         Singleton.set_state(singleton_state)
         setup_globals()
@@ -55,6 +60,27 @@ def run_chunk_in_worker(
 
 
 _WORKER: tuple[str, LocalLauncher, JobComposer] | None = None  # in a worker: (launch id, runner, composer)
+_WATCHED: set[int] = set()  # in a worker: the parent process ids a watch thread follows
+PARENT_POLL_S = 0.2  # chosen: how often a worker checks that its parent lives (a getppid call: nanoseconds)
+
+
+def watch_parent(parent: int) -> None:
+    """In a joblib worker: end this process once `parent` has died, whatever the worker is doing.
+
+    loky's workers are the parent's children, so its death makes them orphans (getppid changes). Linux's
+    PR_SET_PDEATHSIG cannot serve here: it fires when the *thread* that started the worker ends, and loky
+    starts workers from short-lived threads.
+    """
+    if parent in _WATCHED:
+        return
+    _WATCHED.add(parent)
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL_S)
+        os._exit(1)  # the run under way leaves no record (records are renamed into place), as if killed
+
+    threading.Thread(target=watch, name="bioswim-parent-watch", daemon=True).start()
 
 
 def warm_up() -> int:
@@ -137,7 +163,9 @@ class JoblibLauncher(ContextLauncher):
         progress = Progress(len(jobs), self.progress_every_s)
         returns: dict[int, JobReturn] = {}
         for done in parallel(
-            delayed(run_chunk_in_worker)(launch_id, self.hydra_context, self.task_function, self.config, state, chunk)
+            delayed(run_chunk_in_worker)(
+                os.getpid(), launch_id, self.hydra_context, self.task_function, self.config, state, chunk
+            )
             for chunk in chunks
         ):
             returns.update(done)

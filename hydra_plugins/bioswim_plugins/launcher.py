@@ -7,7 +7,7 @@ hands the task function its own copy of the job's config (the part without the h
 With `n_jobs` > 1 the jobs go, in chunks, to that many worker processes forked from this one (each with the
 loaded configs and its own composer), so a job costs milliseconds there too and the workers start at once
 (`hydra/launcher=joblib` starts fresh ones, which import bioswim first). A worker killed mid-way ends the sweep
-with an error; the records it had finished stay, and a rerun resumes.
+with an error, and so does a full disk; the records finished stay, and a rerun resumes.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict, read_write
 
+from bioswim.errors import is_full_disk
 from bioswim.sweep.compose import JobComposer
 
 
@@ -100,11 +101,13 @@ class LocalLauncher(ContextLauncher):
         returns: dict[int, JobReturn] = {}
         context = multiprocessing.get_context("fork")
         pool = ProcessPoolExecutor(self.n_jobs, mp_context=context, initializer=die_with, initargs=(os.getpid(),))
-        with pool:
+        try:
             for future in as_completed([pool.submit(_run_chunk, part) for part in chunks]):
-                done = future.result()
+                done = future.result()  # a worker's full disk (or its death) raises here and ends the sweep
                 returns.update(done)
                 progress.done(len(done))
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)  # chunks not started yet never start
         return [returns[index] for index, _ in jobs]
 
     def _run_one(self, composer: JobComposer, overrides: list[str], index: int) -> JobReturn:
@@ -137,6 +140,8 @@ class LocalLauncher(ContextLauncher):
                     ret.return_value = self.task_function(ret.cfg)
                     ret.status = JobStatus.COMPLETED
                 except Exception as exc:
+                    if is_full_disk(exc):  # the sweep stops here, not after every other run failed alike
+                        raise
                     ret.return_value = exc
                     ret.status = JobStatus.FAILED
             ret.task_name = JobRuntime.instance().get("name")

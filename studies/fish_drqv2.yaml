@@ -44,7 +44,7 @@ claims:
     paper_value: near 1.0 × the best square wave's speed (a "near optimal" frequency)
     figure: Fig. 5, 6b
     tolerance: {value: 0.1, reason: "a near-optimal frequency: within the band where the square wave keeps 90% of its peak speed"}
-    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: 0.9}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: &speed_threshold 0.9}
   - id: best_frequency
     text: Each seed's learned frequency is within 20% of the best square-wave frequency
     paper: We can also confirm that PPO was able to find the optimal frequency, while DrQv2 a near optimal one.
@@ -61,7 +61,7 @@ figures:
     plot: {_target_: bioswim.analysis.plots.episode_trace, by: [algo]}
   - file: learned_vs_square.png
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 5)
-    plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [algo]}
+    plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [algo], speed_fraction: *speed_threshold}  # the claim's
 tables:
   - _target_: bioswim.analysis.tables.group_means
     title: The learned gait per amplitude, mean [95% bootstrap interval] over seeds

@@ -32,7 +32,7 @@ claims:
     paper_value: 1.0 × the best square wave's speed (the optimal policy)
     figure: Fig. 6a, 12
     tolerance: {value: 0.05, reason: "the square wave's speed stays within 5% of its peak over 1.15-1.6 Hz, so speed places the optimum no finer"}
-    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: 0.95}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: &speed_threshold 0.95}
   - id: no_gait_beats_square
     text: No learned gait is faster than the best square wave (bang-bang is optimal), within 1%
     paper: Both simulation and experimental validation prove that bang-bang control is optimal.
@@ -63,7 +63,7 @@ figures:
     plot: {_target_: bioswim.analysis.plots.episode_trace}
   - file: learned_vs_square.png
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 12)
-    plot: {_target_: bioswim.analysis.plots.learned_vs_reference}
+    plot: {_target_: bioswim.analysis.plots.learned_vs_reference, speed_fraction: *speed_threshold}  # the claim's, drawn
 tables:
   - _target_: bioswim.analysis.tables.group_means
     title: The learned gait per amplitude, mean [95% bootstrap interval] over seeds

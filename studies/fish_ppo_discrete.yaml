@@ -46,7 +46,7 @@ claims:
     paper_value: near 1.0 × the best square wave's speed
     figure: Fig. 11, 12
     tolerance: {value: 0.05, reason: "the square wave keeps 95% of its peak speed across the frequencies the paper's 'near optimal' allows"}
-    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: 0.95}
+    check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: &speed_threshold 0.95}
 figures:
   - file: learning_curve.png
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds
@@ -56,7 +56,11 @@ figures:
     plot: {_target_: bioswim.analysis.plots.episode_trace}
   - file: learned_vs_square.png
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 12)
-    plot: {_target_: bioswim.analysis.plots.learned_vs_reference}
+    plot:
+      _target_: bioswim.analysis.plots.learned_vs_reference
+      speed_fraction: *speed_threshold  # the speed_ratio claim's threshold, drawn
+      paper_frequency_hz: 2.74  # paper: the frequency PPO found on the robot (Fig. 12)
+      paper_note: paper (the robot, 50-ms steps)
 tables:
   - _target_: bioswim.analysis.tables.group_means
     title: The learned gait per amplitude, mean [95% bootstrap interval] over seeds

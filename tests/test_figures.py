@@ -8,9 +8,9 @@ import pandas as pd
 import pytest
 from matplotlib.image import imread
 
-from bioswim.analysis.figure_files import DPI, save
+from bioswim.analysis.figure_files import DPI, panel_grid, save
 from bioswim.analysis.labels import axis_label, value_label, values_label
-from bioswim.analysis.plots import cross_heatmap
+from bioswim.analysis.plots import cross_heatmap, metric_vs_sweep
 
 
 @pytest.mark.parametrize(
@@ -54,3 +54,35 @@ def test_the_cross_table_heatmap_shows_the_paper_s_table_beside_ours_and_no_nega
     assert "paper" in svg and "6.75" in svg and "5.77" in svg
     assert "-0.00" not in svg and "0.00" in svg
     assert "distance (m)" in svg
+
+
+@pytest.mark.parametrize(
+    ("count", "shape"), [(1, (1, 1)), (2, (1, 2)), (3, (1, 3)), (4, (2, 2)), (5, (2, 3)), (7, (3, 3)), (10, (4, 3))]
+)
+def test_panels_wrap_into_an_even_grid_of_at_most_three_columns(count, shape):
+    fig, axes = panel_grid(count, (2.0, 1.5))
+    assert len(axes) == len(fig.axes) == count  # the grid's unused cells are gone
+    assert {ax.get_subplotspec().get_geometry()[:2] for ax in axes} == {shape}
+    assert tuple(fig.get_size_inches()) == (2.0 * shape[1], 1.5 * shape[0])
+    plt.close(fig)
+
+
+def test_a_sweep_over_four_amplitudes_is_a_two_by_two_figure_labelled_on_its_left_column(tmp_path):
+    rows = [(a, w, f, f * a / 100) for a in (20, 30, 40, 60) for w in ("square", "sine") for f in (0.5, 1.0, 2.0)]
+    summary = pd.DataFrame(rows, columns=["amplitude_deg", "waveform", "frequency_hz", "mean_speed"])
+    summary["status"], summary["seed"] = "ok", 0
+    summary["run"] = [f"run{i}" for i in range(len(summary))]
+    records = SimpleNamespace(summary=summary, folder=Path(tmp_path))
+    metric_vs_sweep(records, tmp_path / "sweep.png", "frequency_hz", "mean_speed", "waveform", panel="amplitude_deg")
+    assert imread(tmp_path / "sweep.png").shape[:2] == (round(2 * 3.6 * DPI), round(2 * 4.2 * DPI))
+    svg = (tmp_path / "sweep.svg").read_text()
+    assert svg.count("mean speed") == 2 and "Φ = 60°" in svg  # the y label once per row
+
+
+def test_a_groups_band_is_found_whether_its_key_is_spaced_or_not():
+    """The study files key bands `gait=alternate`; panels are labelled `gait = alternate` (the band went undrawn)."""
+    from bioswim.analysis.plots_learning import of_group
+
+    bands = {"gait=synchronous": 6.0, "gait=alternate": 1.0}
+    assert of_group(bands, "gait = alternate") == 1.0 and of_group(bands, "gait=synchronous") == 6.0
+    assert of_group(bands, "gait = other") is None and of_group(None, "gait = alternate") is None

@@ -81,8 +81,38 @@ def test_mean_over_seeds_per_group_of_the_selected_rows():
     assert mean_over_seeds(frame, "ratio", ">=", 0.85, where={"protocol": "sim"}).verdict == "fails"
 
 
+def unlabelled_axes(fig) -> list[str]:
+    """The panels of a figure lacking the axis label their place in the grid calls for (colorbars excepted)."""
+    missing = []
+    for ax in fig.axes:
+        if not ax.axison or ax.get_label() == "<colorbar>":
+            continue
+        spec = ax.get_subplotspec()
+        if spec is not None and spec.is_first_col() and not ax.get_ylabel():
+            missing.append(f"panel {ax.get_title()!r}: no y label")
+        if spec is not None and spec.is_last_row() and not ax.get_xlabel():
+            missing.append(f"panel {ax.get_title()!r}: no x label")
+    return missing
+
+
+@pytest.fixture
+def drawn_figures(monkeypatch) -> dict[str, list[str]]:
+    """Each figure file the plot functions save, by name: the labels its panels lack."""
+    from bioswim.analysis import figure_files, plots, plots_learning
+
+    drawn, real = {}, figure_files.save
+
+    def recording(fig, path):
+        drawn[path.name] = unlabelled_axes(fig)
+        real(fig, path)
+
+    for module in (plots, plots_learning):
+        monkeypatch.setattr(module, "save", recording)
+    return drawn
+
+
 @pytest.mark.parametrize("study", STUDIES)
-def test_every_study_runs_at_smoke_scale(study, tmp_path):
+def test_every_study_runs_at_smoke_scale(study, tmp_path, drawn_figures):
     folder = tmp_path / study
     assert run_cli("run", f"study={study}", "profile=smoke", f"hydra.sweep.dir={folder}") == 0
     spec = load_study(list_studies()[study])
@@ -101,6 +131,9 @@ def test_every_study_runs_at_smoke_scale(study, tmp_path):
     assert all(c["verdict"] in ("holds", "fails", "inconclusive") for c in claims)
     for figure in spec.figures:
         assert (folder / "figures" / figure.file).stat().st_size > 0
+        assert drawn_figures.get(figure.file) == [], f"{figure.file}: {drawn_figures.get(figure.file, 'not drawn')}"
+        if any(key.startswith("paper") for key in figure.plot.kwargs()):  # the paper's values are drawn
+            assert "paper" in (folder / "figures" / figure.file).with_suffix(".svg").read_text()
     report = (folder / "report.md").read_text()
     assert all(c.id in report for c in spec.claims)
     for run_dir in (folder / "runs").iterdir():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import math
 from contextlib import contextmanager
 from contextvars import ContextVar
 from pathlib import Path
@@ -38,6 +39,24 @@ def figure_mark(text: str | None):
 
 
 DPI = 200  # PNG resolution; the SVG beside it is resolution-free
+MAX_COLUMNS = 3  # chosen: at most three panels side by side, so that a figure of many keeps a page's proportions
+
+
+def panel_grid(count: int, panel_in: tuple[float, float], **options):
+    """A figure of `count` panels (one at least) in a grid of rows of at most MAX_COLUMNS, as even as it goes.
+
+    Four panels are 2 × 2, five or six 2 × 3; `panel_in` is one panel's (width, height) in inches; `options` go to
+    plt.subplots (sharey=True, say). Returns the figure and its panels in reading order (unused cells removed).
+    """
+    count = max(1, count)
+    rows = math.ceil(count / MAX_COLUMNS)
+    columns = math.ceil(count / rows)
+    width, height = panel_in
+    fig, axes = plt.subplots(rows, columns, figsize=(width * columns, height * rows), squeeze=False, **options)
+    panels = list(axes.flat)
+    for unused in panels[count:]:
+        unused.remove()
+    return fig, panels[:count]
 
 
 def save(fig, path: Path) -> None:

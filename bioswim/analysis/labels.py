@@ -18,6 +18,9 @@ SYMBOLS: dict[str, tuple[str, str]] = {
     "distance_m": ("distance", "m"),
     "env_steps": ("env steps", ""),
     "eval_return": ("evaluation return", ""),
+    "tau_star": ("τ*", "s"),  # the µBot's learned CPG vector (seed 003, Table 1): time constant, weights, inputs
+    **{f"omega{i + 1}{i}_star": (f"ω{i + 1}{i}*", "") for i in range(1, 9)},
+    **{f"u{i}_star": (f"u{i}*", "") for i in range(1, 10)},
 }
 
 

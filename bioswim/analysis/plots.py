@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.ticker import MaxNLocator
 
-from bioswim.analysis.figure_files import save
+from bioswim.analysis.figure_files import panel_grid, save
 from bioswim.analysis.labels import axis_label, value_label, values_label
 from bioswim.analysis.statistics import mean_interval
 from bioswim.analysis.tables import cross_table, ok_runs, optimum_table, paper_cell, seed_mean
@@ -36,8 +36,8 @@ def metric_vs_sweep(
     keys = [k for k in (panel, hue, x) if k]
     means = seed_mean(records.summary, y, keys)
     panels = sorted(means[panel].unique()) if panel and not means.empty else [None]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), sharey=True, squeeze=False)
-    for ax, value in zip(axes[0], panels, strict=True):
+    fig, axes = panel_grid(len(panels), (4.2, 3.6), sharey=True)
+    for ax, value in zip(axes, panels, strict=True):
         rows = means if value is None else means[means[panel] == value]
         for name, line in rows.groupby(hue, sort=True):
             line = line.sort_values(x)
@@ -47,9 +47,10 @@ def metric_vs_sweep(
         ax.set_title(value_label(panel, value) if value is not None else "")
         ax.set_xlabel(xlabel or axis_label(x))
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel(ylabel or axis_label(y))
-    if axes[0][-1].get_legend_handles_labels()[0]:
-        axes[0][-1].legend(fontsize=8)
+        if ax.get_subplotspec().is_first_col():
+            ax.set_ylabel(ylabel or axis_label(y))
+    if axes[-1].get_legend_handles_labels()[0]:
+        axes[-1].legend(fontsize=8)
     save(fig, path)
 
 
@@ -130,14 +131,26 @@ def episode_trace(records, path: Path, rank_by: str = "episode_return", by: list
     save(fig, path)
 
 
-def learned_vs_reference(records, path: Path, by: list[str] = ()) -> None:
-    """The square-wave sweep of the same task (line) and each seed's learned frequency and speed (stars)."""
+def learned_vs_reference(
+    records, path: Path, by: list[str] = (), speed_fraction: float | None = None,
+    paper_frequency_hz: float | None = None, paper_note: str = "paper",
+) -> None:  # fmt: skip
+    """The square-wave sweep of the same task (line) and each seed's learned frequency and speed (stars).
+
+    speed_fraction: the claim's threshold, a fraction of the best square wave's speed, drawn as a dotted line;
+    paper_frequency_hz: the frequency the paper reports, a dashed vertical line labelled with paper_note.
+    """
     groups = groups_of(records.summary, list(by))
-    fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(5 * max(1, len(groups)), 3.8), squeeze=False)
-    for ax, (label, rows) in zip(axes[0], groups, strict=False):
+    fig, axes = panel_grid(len(groups), (5, 3.8))
+    for ax, (label, rows) in zip(axes, groups, strict=False):
         reference = records.table(rows["run"].iloc[0], "reference")
         ax.plot(reference["frequency_hz"], reference["mean_speed"], marker="o", markersize=3, label="square wave")
         ax.plot(rows["dominant_frequency_hz"], rows["mean_speed"], "r*", markersize=12, label="learned (per seed)")
+        if speed_fraction is not None:
+            ax.axhline(speed_fraction * reference["mean_speed"].max(), color="0.4", ls=":", lw=1,
+                       label=f"{speed_fraction:g} × the best square wave (the claim)")  # fmt: skip
+        if paper_frequency_hz is not None:
+            ax.axvline(paper_frequency_hz, color="k", ls="--", lw=1, label=f"{paper_note}: {paper_frequency_hz:g} Hz")
         ax.set_title(label, fontsize=9)
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel("mean speed after the transient (m/s)")
@@ -159,8 +172,8 @@ def series_overlay(
 ) -> None:
     """Columns of each finished run's metrics.csv against x, a panel per run; a band of ± `band` about a column."""
     runs = ok_runs(records.summary)
-    fig, axes = plt.subplots(1, max(1, len(runs)), figsize=(5 * max(1, len(runs)), 3.2), squeeze=False, sharey=True)
-    for ax, (_, row) in zip(axes[0], runs.iterrows(), strict=False):
+    fig, axes = panel_grid(len(runs), (5, 3.2), sharey=True)
+    for ax, (_, row) in zip(axes, runs.iterrows(), strict=False):
         table = records.table(row["run"])
         if band is not None:  # e.g. the paper's hold band about the set-point
             centre = table[band_around or columns[0]]
@@ -170,9 +183,10 @@ def series_overlay(
         ax.set_title(f"seed {row['seed']}", fontsize=9)
         ax.set_xlabel(xlabel or x)
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel(ylabel)
-    if axes[0][0].get_legend_handles_labels()[0]:
-        axes[0][0].legend(fontsize=8)
+        if ax.get_subplotspec().is_first_col():
+            ax.set_ylabel(ylabel)
+    if axes[0].get_legend_handles_labels()[0]:
+        axes[0].legend(fontsize=8)
     save(fig, path)
 
 
@@ -182,8 +196,8 @@ def episode_rewards(records, path: Path, by: list[str] = (), paper_mm_s: dict[st
     paper_mm_s: the paper's final reward per value of the first `by` column, drawn as a dashed line.
     """
     groups = groups_of(records.summary, list(by))
-    fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(5 * max(1, len(groups)), 3.6), squeeze=False)
-    for ax, (label, rows) in zip(axes[0], groups, strict=False):
+    fig, axes = panel_grid(len(groups), (5, 3.6))
+    for ax, (label, rows) in zip(axes, groups, strict=False):
         paper = (paper_mm_s or {}).get(str(rows[by[0]].iloc[0])) if by else None
         if paper is not None:
             ax.axhline(paper, color="k", ls="--", lw=1, label=f"paper: {paper:g} mm/s")
@@ -216,7 +230,8 @@ def parameter_traces(records, path: Path, parameters: list[str], by: list[str] =
                     curve["episode"], curve[f"{name}_low"], curve[f"{name}_high"], color=line.get_color(), alpha=0.2
                 )
         for c, name in enumerate(parameters):
-            axes[r][c].set_title(f"{name} ({label})" if label else name, fontsize=8)
+            axes[r][c].set_title(label, fontsize=8)
+            axes[r][c].set_ylabel(axis_label(name), fontsize=8)
             axes[r][c].grid(alpha=0.3)
             axes[r][c].tick_params(labelsize=7)
     for ax in axes[-1]:
@@ -272,7 +287,8 @@ def metric_by_variant(records, path: Path, metric: str, variant: list[str], ylab
         ax.bar(i, values.mean(), color="C0", alpha=0.4)
         ax.plot(np.full(len(values), i), values, "ko", ms=4)
     ax.set_xticks(range(len(names)), [n.replace(", ", "\n") for n in names], fontsize=8)
-    ax.set_ylabel(ylabel or metric)
+    ax.set_xlabel(", ".join(axis_label(key) for key in variant))
+    ax.set_ylabel(ylabel or axis_label(metric))
     ax.grid(alpha=0.3, axis="y")
     save(fig, path)
 

@@ -7,14 +7,12 @@ its pitch band, shaded.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
-from bioswim.analysis.figure_files import save
+from bioswim.analysis.figure_files import panel_grid, save
 from bioswim.analysis.plots import groups_of
 
 
@@ -38,19 +36,24 @@ def runs_having(records, table: str, by: list[str]):
     return groups
 
 
-def panel_row(groups):
-    """A figure with one panel per group, side by side: the figure and (axes, label, rows) for each group."""
-    count = max(1, len(groups))
-    fig, axes = plt.subplots(1, count, figsize=(5 * count, 3.4), squeeze=False)
-    return fig, [(ax, label, rows) for ax, (label, rows) in zip(axes[0], groups, strict=False)]
+def group_panels(groups):
+    """A figure with one panel per group (a grid, `panel_grid`): the figure and (axes, label, rows) of each group."""
+    fig, axes = panel_grid(len(groups), (5, 3.4))
+    return fig, [(ax, label, rows) for ax, (label, rows) in zip(axes, groups, strict=False)]
+
+
+def of_group(by_group: dict[str, Any] | None, label: str) -> Any:
+    """A group's entry of a study's mapping: keyed `gait=alternate` there, labelled `gait = alternate` here."""
+    return {key.replace(" ", ""): value for key, value in (by_group or {}).items()}.get(label.replace(" ", ""))
 
 
 def finish_panel(ax, title: str, xlabel: str, ylabel: str, band_deg: float | None = None) -> None:
     """Title, labels, grid and legend of a panel; a shaded ± band where one is given."""
     if band_deg:
-        ax.axhspan(-band_deg, band_deg, color="g", alpha=0.1)
+        ax.axhspan(-band_deg, band_deg, color="g", alpha=0.1, label=f"paper's band ±{band_deg:g}°")
     ax.set_title(title, fontsize=9)
     ax.set_xlabel(xlabel)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # steps, episodes and gradient steps are counts
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
@@ -58,7 +61,7 @@ def finish_panel(ax, title: str, xlabel: str, ylabel: str, band_deg: float | Non
 
 def loss_curves(records, path: Path, factor: float = 0.9, by: list[str] = ()) -> None:
     """Each learned run's training loss against gradient step, smoothed with the paper's factor (Fig. 8)."""
-    fig, panels = panel_row(runs_having(records, "loss", list(by)))
+    fig, panels = group_panels(runs_having(records, "loss", list(by)))
     for ax, label, rows in panels:
         for _, row in rows.iterrows():
             loss = records.table(row["run"], "loss")
@@ -70,7 +73,7 @@ def loss_curves(records, path: Path, factor: float = 0.9, by: list[str] = ()) ->
 
 def training_pitch(records, path: Path, band_deg: dict[str, float] | None = None, by: list[str] = ()) -> None:
     """Pitch against step in an early, a middle and the last training episode of the first seed (Fig. 9)."""
-    fig, panels = panel_row(runs_having(records, "training", list(by)))
+    fig, panels = group_panels(runs_having(records, "training", list(by)))
     for ax, label, rows in panels:
         row = rows.iloc[0]
         steps = records.table(row["run"], "training")
@@ -79,13 +82,13 @@ def training_pitch(records, path: Path, band_deg: dict[str, float] | None = None
         for name, episode in chosen.items():
             rows_of = steps[steps["episode"] == episode]
             ax.plot(np.arange(1, len(rows_of) + 1), rows_of["pitch_deg"], lw=1, label=f"{name} (episode {episode:g})")
-        finish_panel(ax, f"{label} seed {row['seed']}", "step", "pitch (deg)", (band_deg or {}).get(label))
+        finish_panel(ax, f"{label} seed {row['seed']}", "step", "pitch (deg)", of_group(band_deg, label))
     save(fig, path)
 
 
 def training_rewards(records, path: Path, episode_steps: int = 100, by: list[str] = ()) -> None:
     """Each training episode's reward, and the test (evaluation) return against the episode it followed (Fig. 10)."""
-    fig, panels = panel_row(runs_having(records, "training_episodes", list(by)))
+    fig, panels = group_panels(runs_having(records, "training_episodes", list(by)))
     for ax, label, rows in panels:
         for _, row in rows.iterrows():
             episodes = records.table(row["run"], "training_episodes")
@@ -105,16 +108,17 @@ def pitch_with_and_without(
 
     `paper_ranges_deg` maps a group's label to the pitch range the paper saw without RL, drawn as a hatched band.
     """
-    fig, panels = panel_row(runs_having(records, "reference", list(by)))
+    fig, panels = group_panels(runs_having(records, "reference", list(by)))
     for ax, label, rows in panels:
         row = rows.iloc[0]
         gait = records.table(row["run"], "reference")
         learned = records.table(row["run"], "test_episode")
-        if paper_ranges_deg and label in paper_ranges_deg:
-            low, high = paper_ranges_deg[label]
+        paper_range = of_group(paper_ranges_deg, label)
+        if paper_range is not None:
+            low, high = paper_range
             ax.axhspan(low, high, facecolor="none", edgecolor="0.6", hatch="//", lw=0,
                        label=f"paper without RL [{low:g}°, {high:g}°]")  # fmt: skip
         ax.plot(gait["step"], gait["pitch_deg"], lw=1, color="0.5", label="gait only")
         ax.plot(learned["step"], learned["pitch_deg"], lw=1.2, label=f"learned (seed {row['seed']})")
-        finish_panel(ax, label, "test step", "pitch (deg)", (band_deg or {}).get(label))
+        finish_panel(ax, label, "test step", "pitch (deg)", of_group(band_deg, label))
     save(fig, path)

@@ -221,6 +221,22 @@ def test_an_empty_sweep_dir_is_refused_not_the_working_directory(tmp_path: Path)
     assert snapshot(tmp_path) == {}
 
 
+@pytest.mark.parametrize(
+    ("override", "named"),
+    [
+        ("hydra.sweep.subdir=../escaped", "hydra.sweep.subdir: bioswim places each run in runs/<its overrides>"),
+        ("hydra.job.config.override_dirname.kv_sep=/../", "hydra.job.config.override_dirname.kv_sep: bioswim places"),
+        ("hydra.output_subdir=../../outside", "hydra.output_subdir=../../outside: give a plain folder name"),
+        ("hydra.output_subdir=/tmp/outside", "hydra.output_subdir=/tmp/outside: give a plain folder name"),
+    ],
+)
+def test_a_run_folder_moved_off_the_study_folder_is_refused(tmp_path: Path, override: str, named: str) -> None:
+    """Issue 23: hydra.sweep.subdir=../escaped wrote every run into one folder outside the study folder."""
+    result = run_bioswim(tmp_path, "study=fish_speed", override)
+    assert_bad_input(result, tmp_path, named)
+    assert snapshot(tmp_path) == {}
+
+
 def test_a_sweep_dir_name_over_the_file_system_s_limit_is_refused(tmp_path: Path) -> None:
     result = run_bioswim(tmp_path, "study=fish_speed", sweep_dir=tmp_path / ("x" * 300))
     assert_bad_input(result, tmp_path, "hydra.sweep.dir", "300 bytes", "255")

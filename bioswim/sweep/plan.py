@@ -134,6 +134,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
         parsed = parse_overrides(overrides)
     fixed_keys = [o.key_or_group for o in parsed if o.key_or_group not in swept]
 
+    _check_run_folders(hydra_lines)
     sweep_dir = _sweep_dir(hydra_lines, spec.name, profile)
     hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={hydra_value(str(sweep_dir))}"
     hydra_lines["hydra.job.config.override_dirname.exclude_keys"] = (
@@ -193,6 +194,27 @@ def entry_file_overrides(group: str, path: Path) -> dict[str, str]:
             lines.update({f"{group}.{k}": f"{group}.{k}={hydra_value(v)}" for k, v in entry.items() if k != "_target_"})
             return lines
     raise ConfigError(f"{group}={path}: no conf/{group} entry has _target_ {entry['_target_']}")
+
+
+PLACED_BY_BIOSWIM = ("hydra.sweep.subdir", "hydra.job.config.override_dirname")
+
+
+def _check_run_folders(hydra_lines: dict[str, str]) -> None:
+    """Refuse Hydra keys that would move a run's folder, or its .hydra record, off `runs/<its overrides>`.
+
+    Resume, the summary and `status` find each run there, and nothing may be written outside the study folder.
+    """
+    for key, line in hydra_lines.items():
+        if key.startswith(PLACED_BY_BIOSWIM):
+            raise ConfigError(
+                f"{key}: bioswim places each run in runs/<its overrides> of the study folder (resume, the summary and "
+                "status find it there); choose the folder with hydra.sweep.dir"
+            )
+        if key == "hydra.output_subdir":
+            value = parse_override(line).value()
+            parts = Path(str(value)).parts if value is not None else ()
+            if Path(str(value)).is_absolute() or ".." in parts or "${" in line:
+                raise ConfigError(f"{line}: give a plain folder name inside the run's folder (no .., no absolute path)")
 
 
 def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:

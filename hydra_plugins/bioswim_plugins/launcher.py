@@ -30,7 +30,7 @@ from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict, read_write
 
-from bioswim.errors import is_full_disk
+from bioswim.errors import ConfigError, is_full_disk
 from bioswim.sweep.compose import JobComposer
 
 
@@ -115,7 +115,10 @@ class LocalLauncher(ContextLauncher):
         assert self.hydra_context is not None and self.task_function is not None
         full = composer.hydra_config(overrides, index)
         HydraConfig.instance().cfg = full  # read by the `hydra:` resolver and HydraConfig.get()
-        output_dir = os.path.abspath(os.path.join(str(full.hydra.sweep.dir), str(full.hydra.sweep.subdir)))
+        sweep_dir = os.path.abspath(str(full.hydra.sweep.dir))
+        output_dir = os.path.abspath(os.path.join(sweep_dir, str(full.hydra.sweep.subdir)))
+        if os.path.commonpath([sweep_dir, output_dir]) != sweep_dir:  # a config folder's own hydra.sweep.subdir
+            raise ConfigError(f"hydra.sweep.subdir puts a run at {output_dir}, outside the study folder {sweep_dir}")
         with read_write(full.hydra.runtime), open_dict(full.hydra.runtime):
             full.hydra.runtime.output_dir = output_dir
         Path(output_dir).mkdir(parents=True, exist_ok=True)

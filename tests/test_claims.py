@@ -256,6 +256,20 @@ def test_best_on_own_condition(own, rival, spread, verdict):
     assert claims_sweeps.best_on_own_condition(frame, "d", "tr", "ev").verdict == verdict
 
 
+def test_the_margin_that_decides_the_diagonal_is_the_one_reported():
+    """Found by the 20 m table: the row's closest rival (by its mean) was shown while a noisier one decided."""
+    table = {  # on terrain 0: own 12.5; rival 1 at 7.0 but steady; rival 2 at 6.2 but spread over 2-10 m
+        0.0: {0.0: [12.0, 12.5, 13.0]},
+        1.0: {0.0: [6.9, 7.0, 7.1]},
+        2.0: {0.0: [2.0, 6.5, 10.1]},
+    }
+    result = claims_sweeps.best_on_own_condition(terrain_rows(table), "d", "tr", "ev")
+    row = result.measured["ev=0"]
+    assert row["verdict"] == result.verdict == INCONCLUSIVE  # rival 2's margin straddles 0
+    (key,) = [k for k in row if k.startswith("weakest margin")]
+    assert key == "weakest margin (rival tr=2)" and row[key]["interval"][0] < 0 < row[key]["interval"][1]
+
+
 @pytest.mark.parametrize(
     ("flat", "rugged", "verdict"),
     [

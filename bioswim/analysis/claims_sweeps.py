@@ -8,6 +8,7 @@ range" nor "rises with".
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 import numpy as np
@@ -185,19 +186,24 @@ def best_on_own_condition(summary: pd.DataFrame, value: str, trained: str, evalu
             verdicts.append(INCONCLUSIVE)
             continue
         margins = {t: difference_interval(own, v) for t, v in rivals.items()}
-        closest = min(margins, key=lambda t: margins[t].estimate)
+        weakest = min(margins, key=lambda t: lower_end(margins[t]))  # the margin that decides the verdict
         verdict = combine(decide(m, ">", 0.0) for m in margins.values())
         measured[f"{evaluated}={condition:g}"] = {
             "own": round(float(own.mean()), 4),
-            f"closest rival ({trained}={closest:g})": margins[closest].as_dict(),
+            f"weakest margin (rival {trained}={weakest:g})": margins[weakest].as_dict(),
             "verdict": verdict,
         }
         verdicts.append(verdict)
     expected = f"on each {evaluated}, the policy with {trained} equal to it has the highest {value}"
     runs = runs_in(table)
     return ClaimResult(
-        expected, measured or "no finished runs", combine(verdicts), "own − best rival > 0", "difference of means", runs
+        expected, measured or "no finished runs", combine(verdicts), "own − each rival > 0", "difference of means", runs
     )
+
+
+def lower_end(interval) -> float:
+    """An interval's lower end, or its estimate where it has none (one run)."""
+    return interval.low if math.isfinite(interval.low) else interval.estimate
 
 
 def downward_compatible(

@@ -28,7 +28,7 @@ tibia_max_deg: 160.0  # tibia range, folded down and in; chosen
 friction: 1.0  # sliding friction coefficient of the legs and feet on the ground; chosen
 contact_threshold_n: 1.0  # a foot is in contact above this touch force (≈ 5 N standing, REFERENCE); chosen
 flip_tilt_deg: 90.0  # flipped when the body's up axis tilts beyond this from world up; chosen
-arena_length_m: 20.0  # the hfield's extent along x; chosen: twice the ≈ 9.5 m that learned gaits walk in 1000 steps
+arena_length_m: 20.0  # the hfield's extent along x; chosen: beyond the farthest 1000-step walk of the learned gaits
 arena_width_m: 4.0  # the hfield's extent along y; chosen
 cell_m: 0.05  # the hfield's vertex spacing; chosen
 hfield_base_m: 0.1  # depth of the solid under the hfield's zero; chosen

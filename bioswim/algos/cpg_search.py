@@ -12,24 +12,23 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Any
 
 import numpy as np
-from pydantic import Field
 
 from bioswim.control.matsuoka import MatsuokaCPG, cpg_parameters
 from bioswim.errors import ConfigError
 from bioswim.evaluate.open_loop import ubot_batch
 from bioswim.learn.pgpe import PGPE
 from bioswim.quantities import (
-    COEFFICIENT_MAX,
-    EPISODES_MAX,
     Coefficient,
     CoefficientOrZero,
     Duration,
     DurationOrZero,
     Episodes,
     EpisodesOrZero,
+    GrowthFactor,
+    Samples,
     SignedCoefficient,
     Voltage,
 )
@@ -52,7 +51,7 @@ class CPGSearch:
         initial_vector: list[SignedCoefficient],
         initial_std: list[Coefficient],
         initial_spread: CoefficientOrZero,
-        samples: Annotated[int, Field(ge=2, le=EPISODES_MAX)],
+        samples: Samples,
         max_episodes: Episodes,
         steady_swim_s: DurationOrZero,
         tau_bounds_s: list[Duration],
@@ -66,7 +65,7 @@ class CPGSearch:
         protective_learning_rate: Coefficient,
         boost_variance: Coefficient,
         stop_variance: Coefficient,
-        max_std_change: Annotated[float, Field(gt=1, le=COEFFICIENT_MAX)],
+        max_std_change: GrowthFactor,
         max_mean_step: Coefficient,
         reward_scale: Coefficient,
     ) -> None:

@@ -19,6 +19,7 @@ from bioswim.control.waveform import Shape, unit_wave
 from bioswim.errors import ConfigError
 from bioswim.evaluate.episodes import best_loop, run_episode, try_loops
 from bioswim.evaluate.open_loop import swim_batch, swim_episode
+from bioswim.quantities import Phase, WaveFrequency
 from bioswim.tasks.pitch_hold import ACTIONS
 
 CHOSEN = "action.json"  # a ConstantAction run's chosen loop, for replaying it
@@ -31,8 +32,8 @@ class Waveform:
         self,
         *,
         waveform: Shape,
-        frequency_hz: Annotated[float, Field(gt=0, le=100)],
-        phase_deg: Annotated[float, Field(ge=-360, le=360)],
+        frequency_hz: WaveFrequency,
+        phase_deg: Phase,
     ) -> None:
         self.waveform = waveform
         self.frequency_hz = frequency_hz
@@ -67,8 +68,8 @@ class WaveformSweep:
         self,
         *,
         waveforms: list[Shape],
-        frequencies_hz: list[Annotated[float, Field(gt=0, le=100)]],
-        phase_deg: Annotated[float, Field(ge=-360, le=360)],
+        frequencies_hz: list[WaveFrequency],
+        phase_deg: Phase,
     ) -> None:
         self.points = [(shape, frequency) for shape in waveforms for frequency in frequencies_hz]
         self.phase_deg = phase_deg

@@ -16,10 +16,9 @@ from pydantic import Field
 from bioswim.control.waveform import unit_wave
 from bioswim.evaluate.episodes import best_loop, mean_over_episodes, run_episode, try_loops
 from bioswim.evaluate.open_loop import swim_episode
-from bioswim.quantities import SEED_LIMIT, CoefficientOrZero, Episodes, Seed
+from bioswim.quantities import SEED_LIMIT, CoefficientOrZero, Episodes, Seed, WaveFrequency
 from bioswim.tasks.base import Metrics, Policy, Tables
 
-Frequency = Annotated[float, Field(gt=0, le=100)]
 PolicyFactory = Callable[[], Policy]
 
 
@@ -61,7 +60,7 @@ class SquareWaves(Reference):
 
     ROBOT_KEY = "command_limit_deg"  # a fish: the square waves drive its servo
 
-    def __init__(self, *, frequencies_hz: Annotated[list[Frequency], Field(min_length=1)]) -> None:
+    def __init__(self, *, frequencies_hz: Annotated[list[WaveFrequency], Field(min_length=1)]) -> None:
         self.frequencies_hz = list(frequencies_hz)
 
     def __call__(self, task, metrics: Metrics, make_policy: PolicyFactory) -> tuple[Metrics, Tables]:

@@ -11,12 +11,10 @@ equations and every choice where the paper is silent, with its reason.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Annotated
 
 import numpy as np
-from pydantic import Field
 
-from bioswim.quantities import COEFFICIENT_MAX, EPISODES_MAX, Coefficient, EpisodesOrZero
+from bioswim.quantities import Coefficient, EpisodesOrZero, GrowthFactor, Samples
 
 
 def log_density_gradients(parameters: np.ndarray, mean: np.ndarray, std: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -45,7 +43,7 @@ class PGPE:
         self,
         initial_mean: Sequence[float] | np.ndarray,
         initial_std: float | Sequence[float] | np.ndarray,
-        samples: Annotated[int, Field(ge=2, le=EPISODES_MAX)] = 15,
+        samples: Samples = 15,
         std_floor: Coefficient = 1e-4,
         warmup_episodes: EpisodesOrZero = 6,  # episodes run at warmup_learning_rate
         warmup_learning_rate: Coefficient = 0.5,  # nominal γ during the warm-up
@@ -53,9 +51,7 @@ class PGPE:
         protective_learning_rate: Coefficient = 0.2,  # warm-up γ when a step would take some σ below std_floor
         boost_variance: Coefficient = 0.2,  # warm-up episodes below this normalized reward variance use learning_rate
         stop_variance: Coefficient = 0.03,  # learning stops below this normalized reward variance
-        max_std_change: Annotated[
-            float, Field(gt=1, le=COEFFICIENT_MAX)
-        ] = 1.5,  # guard: σ changes by at most this factor an episode
+        max_std_change: GrowthFactor = 1.5,  # guard: σ changes by at most this factor an episode
         max_mean_step: Coefficient = 2.0,  # guard: μ moves by at most this many σ an episode
         reward_scale: Coefficient = 1.0,  # rewards are divided by this: the paper's unit (mm/s) for the thresholds
     ) -> None:

@@ -2,15 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Annotated
-
 import numpy as np
-from pydantic import Field
 
 from bioswim.errors import ConfigError
-
-# an episode of at most an hour: the papers' are seconds long, and each of its steps is kept in memory
-EpisodeLength = Annotated[float, Field(gt=0, le=3600)]
 
 
 def substeps(control_dt_s: float, timestep_s: float) -> int:

@@ -12,7 +12,7 @@ from pydantic import Field
 from bioswim.errors import ConfigError
 from bioswim.quantities import AngleSpan, Duration, DurationOrZero
 from bioswim.robots.fish_ode import FishODE
-from bioswim.tasks.control_steps import EpisodeLength, command_times, control_times, substeps
+from bioswim.tasks.control_steps import command_times, control_times, substeps
 from bioswim.tasks.fish_drawing import FishDrawing
 from bioswim.tasks.gait_metrics import bang_bang_fraction, dominant_frequency, mean_speed
 
@@ -61,7 +61,7 @@ class SwimSpeed(gym.Env):
         *,
         amplitude_deg: AngleSpan,
         control_dt_s: Duration,
-        episode_s: EpisodeLength,
+        episode_s: Duration,
         transient_s: DurationOrZero,
         reward_window_s: Duration,
         record_interval_s: Duration,

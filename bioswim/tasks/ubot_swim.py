@@ -15,7 +15,7 @@ import numpy as np
 from bioswim.errors import ConfigError
 from bioswim.quantities import Duration, Speed
 from bioswim.robots.divergence import Diverged
-from bioswim.tasks.control_steps import EpisodeLength, command_times, control_times, substeps
+from bioswim.tasks.control_steps import command_times, control_times, substeps
 from bioswim.tasks.gait_metrics import dominant_frequency, fundamental, is_backward_travelling_wave, mean_speed
 
 
@@ -28,7 +28,7 @@ class UBotSwim(gym.Env):
         self,
         robot,
         *,
-        episode_s: EpisodeLength,
+        episode_s: Duration,
         measure_s: Duration,
         control_dt_s: Duration,
         speed_bound_m_s: Speed,

@@ -6,15 +6,15 @@ the robot and the time limit from this task; there is no reward: the controllers
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Any
 
-from pydantic import Field
+from bioswim.quantities import Duration
 
 
 class UnderwaterMission:
     """The robot in the water and the mission's time limit."""
 
-    def __init__(self, robot, *, duration_s: Annotated[float, Field(gt=0, le=3600)]) -> None:
+    def __init__(self, robot, *, duration_s: Duration) -> None:
         self.robot = robot
         self.duration_s = duration_s
 

@@ -2,6 +2,8 @@
 
 import errno
 
+from bioswim.wording import counted
+
 FULL_DISK_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG})  # no space, over quota, file too large
 
 
@@ -17,7 +19,8 @@ class StudyInterrupted(Exception):
     """A study stopped by Ctrl-C or SIGTERM after its runs began: what finished was kept and aggregated."""
 
     def __init__(self, finished: int, planned: int, terminated: bool) -> None:
-        super().__init__(f"interrupted: {finished} of {planned} runs finished; rerun the same command to resume")
+        runs = counted(planned, "run")
+        super().__init__(f"interrupted: {finished} of {runs} finished; rerun the same command to resume")
         self.exit_code = 143 if terminated else 130  # 128 + SIGTERM, 128 + SIGINT
 
 
@@ -38,7 +41,7 @@ class DiskFull(Exception):
     def __init__(self, error: OSError, finished: int, planned: int, summary_written: bool) -> None:
         summary = "their summary is written" if summary_written else "no room for all of their summary"
         super().__init__(
-            f"{full_disk_text(error)}: {finished} of {planned} runs finished and are kept ({summary}); "
+            f"{full_disk_text(error)}: {finished} of {counted(planned, 'run')} finished and are kept ({summary}); "
             "free some space and rerun the same command to resume"
         )
         self.exit_code = 1

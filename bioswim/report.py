@@ -9,6 +9,7 @@ import pandas as pd
 
 from bioswim.config import import_target
 from bioswim.papers import title as paper_title
+from bioswim.wording import counted
 
 FIGURES = "figures"  # figures/ of a study folder (the report links them)
 VERDICT_WORDS = {"holds": "hold", "fails": "fail", "inconclusive": "inconclusive"}
@@ -36,7 +37,7 @@ def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None =
         table = import_target(table_spec.target)(outcome.summary, **table_spec.kwargs())
         lines += ["", f"## {table.attrs.get('title', 'Table')}", "", markdown_table(table)]
     for figure in spec.figures:
-        lines += ["", f"## {figure.caption}", "", f"![{figure.caption}]({FIGURES}/{figure.file})"]
+        lines += ["", f"## {figure.title}", "", f"![{figure.title}]({FIGURES}/{figure.file})", "", figure.caption]
     failed = outcome.summary[outcome.summary["status"] != "ok"]
     if not failed.empty:
         lines += ["", "## Runs that did not finish", "", markdown_table(failed)]
@@ -114,11 +115,6 @@ def deviations_section(deviations) -> list[str]:
     return lines
 
 
-def run_count(count: int) -> str:
-    """'1 run', '9 runs'."""
-    return f"{count} run{'' if count == 1 else 's'}"
-
-
 def commits_section(commits: dict[str, list[str]]) -> list[str]:
     """A warning when the folder's finished runs come from more than one code version, naming them."""
     if len(commits) <= 1:
@@ -128,7 +124,7 @@ def commits_section(commits: dict[str, list[str]]) -> list[str]:
     lines += ["the runs of any but the current one):", ""]
     for commit, runs in commits.items():
         named = ", ".join(runs[:3]) + (", ..." if len(runs) > 3 else "")
-        lines.append(f"- `{commit}`: {run_count(len(runs))} ({named})")
+        lines.append(f"- `{commit}`: {counted(len(runs), 'run')} ({named})")
     return lines
 
 

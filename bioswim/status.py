@@ -10,6 +10,7 @@ from bioswim.errors import ConfigError
 from bioswim.learn import checkpoint
 from bioswim.lock import lock_holder
 from bioswim.records import CONFIG, PLAN, loaded_result, read_plan
+from bioswim.wording import counted
 
 
 def study_status(study_dir: Path) -> list[str]:
@@ -30,8 +31,7 @@ def study_status(study_dir: Path) -> list[str]:
     left = len(names) - len(finished) - len(failed) - len(running)
     state = f"running (pid {holder})" if holder is not None else "not running"
     lines = [
-        f"{plan.get('study', '?')} (profile {plan.get('profile', '?')}), {state}: {len(names)} "
-        f"run{'s' * (len(names) != 1)}: "
+        f"{plan.get('study', '?')} (profile {plan.get('profile', '?')}), {state}: {counted(len(names), 'run')}: "
         f"{len(finished)} finished, {len(failed)} failed, {len(running)} running, {left} left"
     ]
     progress = {name: run_progress(runs / name) for name in started}

@@ -16,15 +16,16 @@ import pandas as pd
 import yaml
 
 from bioswim.analysis.claims import ClaimResult, runs_in, select_rows
-from bioswim.analysis.figure_files import figure_mark, placeholder_figure
+from bioswim.analysis.figure_files import figure_mark, figure_title, placeholder_figure
 from bioswim.analysis.statistics import HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
 from bioswim.deviations import Deviation, study_deviations
 from bioswim.errors import ConfigError
 from bioswim.provenance import PROVENANCE
 from bioswim.records import PLAN, STUDY_COPY, json_safe, loaded_result, read_plan, write_atomic
-from bioswim.report import FIGURES, render_report, run_count
+from bioswim.report import FIGURES, render_report
 from bioswim.sweep.study_spec import StudySpec, load_study
+from bioswim.wording import counted
 
 SUMMARY = "summary.csv"
 CLAIMS = "claims.json"
@@ -67,7 +68,7 @@ class StudyOutcome:
     def counts_text(self) -> str:
         """'9 runs (1 failed, 8 ok)', or '1 run (1 ok)'."""
         by_status = ", ".join(f"{n} {status}" for status, n in self.counts().items())
-        return f"{run_count(len(self.runs()))} ({by_status})"
+        return f"{counted(len(self.runs()), 'run')} ({by_status})"
 
     def all_ok(self) -> bool:
         """True when every planned run finished `ok`."""
@@ -261,10 +262,11 @@ def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
     with figure_mark(None if profile == "full" else f"profile: {profile}"):
         for figure in spec.figures:
             path = out_dir / FIGURES / figure.file
-            try:
-                import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
-            except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
-                placeholder_figure(path, f"not drawn: no finished run has {exc}")
+            with figure_title(figure.title):
+                try:
+                    import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
+                except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
+                    placeholder_figure(path, f"not drawn: no finished run has {exc}")
     outcome = StudyOutcome(spec, summary, claims, values, profile, study_deviations(spec), run_commits(results))
     write_atomic(out_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome

@@ -33,6 +33,7 @@ from bioswim.records import (
 from bioswim.study import StudyOutcome, aggregate
 from bioswim.sweep.plan import SweepPlan, plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
+from bioswim.wording import counted
 
 
 class StudyRunner:
@@ -71,7 +72,7 @@ class StudyRunner:
         replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
         done = {name for name in plan.run_names if finished_config_hash(plan.sweep_dir / "runs" / name)}
         count = len(plan.run_names)
-        lines = [f"{plan.study.name}, profile {plan.profile}: {count} run{'s' * (count != 1)} into {plan.sweep_dir}"]
+        lines = [f"{plan.study.name}, profile {plan.profile}: {counted(count, 'run')} into {plan.sweep_dir}"]
         for name in plan.run_names:
             state = "runs"
             if name in replaced:

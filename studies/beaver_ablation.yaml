@@ -34,9 +34,11 @@ claims:
       or_equal: true
 figures:
   - file: in_band_by_variant.png
+    title: "Beaver pitch: time in the band per ablation variant"
     caption: In-band fraction of the test episode per variant, each seed a dot and the mean a bar
     plot: {_target_: bioswim.analysis.plots.metric_by_variant, metric: in_band_fraction, variant: [double, dueling]}
   - file: loss.png
+    title: "Beaver pitch: D3QN training loss per ablation variant"
     caption: Training loss of each run, smoothed with factor 0.9, per variant
     plot: {_target_: bioswim.analysis.plots_learning.loss_curves, factor: 0.9, by: [double, dueling]}
 tables:

@@ -123,18 +123,22 @@ values:
       where: {controller: gait_only}
 figures:
   - file: loss.png
+    title: "Beaver pitch: D3QN training loss (Fig. 8)"
     caption: Training loss of each D3QN run, smoothed with factor 0.9 (Fig. 8)
     plot: {_target_: bioswim.analysis.plots_learning.loss_curves, factor: 0.9, by: [gait]}
   - file: training_pitch.png
+    title: "Beaver pitch: pitch in early, middle and last training episodes (Fig. 9)"
     caption: Pitch against step in an early, a middle and the last training episode, band shaded (Fig. 9)
     plot:
       _target_: bioswim.analysis.plots_learning.training_pitch
       band_deg: {gait=synchronous: 6.0, gait=alternate: 1.0}
       by: [gait]
   - file: rewards.png
+    title: "Beaver pitch: training rewards and test returns (Fig. 10)"
     caption: Training episode rewards (lines) and test returns (dots), per seed (Fig. 10)
     plot: {_target_: bioswim.analysis.plots_learning.training_rewards, episode_steps: 100, by: [gait]}
   - file: pitch_test.png
+    title: "Beaver pitch: test pitch with and without the learned controller (Fig. 11)"
     caption: Pitch over 100 test steps with the learned controller and with the plain gait, beside the paper's range without RL (hatched) (Fig. 11)
     plot:
       _target_: bioswim.analysis.plots_learning.pitch_with_and_without

@@ -72,12 +72,15 @@ claims:
       where: {protocol: swim_speed_simulator_rl}
 figures:
   - file: learning_curve.png
+    title: "Fish, DroQ: evaluation return over training (Fig. 10a)"
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds, per protocol and amplitude (Fig. 10a)
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [protocol, amplitude_deg]}
   - file: best_episode.png
+    title: "Fish, DroQ: command and speed in the best episode (Fig. 10b)"
     caption: Command and speed in the best evaluation episode, per protocol and amplitude (Fig. 10b)
     plot: {_target_: bioswim.analysis.plots.episode_trace, by: [protocol, amplitude_deg]}
   - file: learned_vs_square.png
+    title: "Fish, DroQ: learned gait against the square-wave sweep (Fig. 12)"
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 12)
     plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [protocol, amplitude_deg]}
 tables:

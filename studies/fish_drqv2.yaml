@@ -54,12 +54,15 @@ claims:
     check: {_target_: bioswim.analysis.claims.near_over_seeds, metric: frequency_ratio_to_best_square, target: 1.0, tolerance: 0.2}
 figures:
   - file: learning_curve.png
+    title: "Fish, DrQ-v2 from pixels: evaluation return over training (Fig. 6b)"
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds (Fig. 6b)
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [algo]}
   - file: best_episode.png
+    title: "Fish, DrQ-v2 from pixels: command and speed in the best episode"
     caption: Command and speed in the best evaluation episode of the best seed
     plot: {_target_: bioswim.analysis.plots.episode_trace, by: [algo]}
   - file: learned_vs_square.png
+    title: "Fish, DrQ-v2 from pixels: learned gait against the square-wave sweep (Fig. 5)"
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 5)
     plot: {_target_: bioswim.analysis.plots.learned_vs_reference, by: [algo], speed_fraction: *speed_threshold}  # the claim's
 tables:

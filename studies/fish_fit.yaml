@@ -38,6 +38,7 @@ tables:
     names: [lambda, Omega, Delta, omega0, xi, Ct, Cd]
 figures:
   - file: fin_fit.png
+    title: "Fish fin: measured and fitted fin angle (Fig. 2b)"
     caption: Synthesized (measured) and fitted fin angle of the first trace of each seed (Fig. 2b)
     plot:
       _target_: bioswim.analysis.plots.series_overlay

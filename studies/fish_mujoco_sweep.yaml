@@ -65,6 +65,7 @@ claims:
       where: {waveform: square}
 figures:
   - file: speed_vs_frequency.png
+    title: "MuJoCo fish: speed against frequency per fin stiffness (Fig. 8)"
     caption: Mean speed against command frequency, one line per waveform, one panel per fin stiffness (Fig. 8)
     plot:
       _target_: bioswim.analysis.plots.metric_vs_sweep
@@ -75,6 +76,7 @@ figures:
       xlabel: command frequency (Hz)
       ylabel: mean speed over the ground (m/s)
   - file: best_frequency_vs_stiffness.png
+    title: "MuJoCo fish: best frequency against fin stiffness"
     caption: Best command frequency of each waveform against the compliant joint's stiffness
     plot:
       _target_: bioswim.analysis.plots.optimum_vs

@@ -49,12 +49,15 @@ claims:
     check: {_target_: bioswim.analysis.claims.mean_over_seeds, metric: speed_ratio_to_best_square, op: ">=", threshold: &speed_threshold 0.95}
 figures:
   - file: learning_curve.png
+    title: "Fish, PPO with discrete actions: evaluation return over training"
     caption: Evaluation return against env steps, mean and 95% bootstrap band over seeds
     plot: {_target_: bioswim.analysis.plots.learning_curve}
   - file: best_episode.png
+    title: "Fish, PPO with discrete actions: command and speed in the best episode (Fig. 10b, 11)"
     caption: Command and speed in the best evaluation episode of the best seed (Fig. 10b, 11)
     plot: {_target_: bioswim.analysis.plots.episode_trace}
   - file: learned_vs_square.png
+    title: "Fish, PPO with discrete actions: learned gait against the square-wave sweep (Fig. 12)"
     caption: Learned frequency and speed of each seed over the square-wave sweep of the same task (Fig. 12)
     plot:
       _target_: bioswim.analysis.plots.learned_vs_reference

@@ -73,6 +73,7 @@ values:
       by: [waveform, amplitude_deg]
 figures:
   - file: speed_vs_frequency.png
+    title: "Fish: speed against command frequency per waveform and amplitude (Fig. 5)"
     caption: Mean speed against command frequency, one line per waveform, one panel per amplitude Φ (Fig. 5)
     plot:
       _target_: bioswim.analysis.plots.metric_vs_sweep

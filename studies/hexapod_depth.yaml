@@ -39,6 +39,7 @@ values:
     measure: {_target_: bioswim.analysis.values.mean_of, metric: descent_speed_m_s}
 figures:
   - file: depth.png
+    title: "Hexapod in water: depth against time with the commanded profile (Fig. 10)"
     caption: Depth against time with the commanded profile (Fig. 10)
     plot:
       _target_: bioswim.analysis.plots.series_overlay

@@ -42,6 +42,7 @@ values:
     measure: {_target_: bioswim.analysis.values.mean_of, metric: heading_error_deg, by: [point]}
 figures:
   - file: path.png
+    title: "Hexapod in water: desired and actual path through A, B, C (Fig. 9)"
     caption: Desired and actual path in the horizontal plane, points A, B, C marked (Fig. 9)
     plot: {_target_: bioswim.analysis.plots.path_tracking}
 tables:

@@ -61,6 +61,7 @@ claims:
       fraction: 0.90  # the table's smallest ratio on flat ground, no tolerance
 figures:
   - file: cross_eval.png
+    title: "Hexapod on land: distance of each policy on each terrain (Table 1)"
     caption: Mean distance (m) of each policy (columns, trained on roughness × H) on each terrain (rows)
     plot:
       _target_: bioswim.analysis.plots.cross_heatmap
@@ -75,6 +76,7 @@ figures:
         1.0: {0.0: 5.09, 0.5: 5.16, 1.0: 5.77, 1.5: 5.39}
         1.5: {0.0: 4.82, 0.5: 4.96, 1.0: 4.92, 1.5: 5.13}
   - file: learning_curve.png
+    title: "Hexapod on land: evaluation return over training per terrain"
     caption: Evaluation return against env steps, per training terrain
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [train_roughness_h]}
 tables:

@@ -33,6 +33,7 @@ claims:
       over: eval_roughness_h
 figures:
   - file: tripod_distance.png
+    title: "Hexapod on land: the scripted tripod gait's distance per terrain"
     caption: The tripod gait's distance (m) on each terrain, mean over terrain seeds
     plot:
       _target_: bioswim.analysis.plots.metric_vs_sweep

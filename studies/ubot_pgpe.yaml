@@ -114,15 +114,18 @@ values:
     measure: {_target_: bioswim.analysis.values.mean_of, metric: flap_amplitude_deg, by: [tail]}
 figures:
   - file: rewards.png
+    title: "µBot, PGPE: reward against episode (Fig. 5)"
     caption: Reward (mean speed over the last 3 s, mm/s) against episode, mean ± 3σ of its 15 swims, per run, with the paper's final rewards dashed (Fig. 5)
     plot: {_target_: bioswim.analysis.plots.episode_rewards, by: [tail], paper_mm_s: {rectangular: 25.0, inclined: 21.0}}
   - file: parameters.png
+    title: "µBot, PGPE: learned gait parameters against episode (Fig. 6)"
     caption: Each learned parameter's mean ± 3σ against episode, per run (Fig. 6)
     plot:
       _target_: bioswim.analysis.plots.parameter_traces
       parameters: [tau_star, omega21_star, omega32_star, omega43_star, u1_star, u2_star, u3_star, u4_star]
       by: [tail]
   - file: gait.png
+    title: "µBot, PGPE: the final gait over one cycle (Fig. 7)"
     caption: The final gait over its last 3 s folded onto one cycle, voltages, joint and flap angles, per run (Fig. 7)
     plot: {_target_: bioswim.analysis.plots.folded_gait, by: [tail]}
 tables:

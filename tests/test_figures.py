@@ -8,9 +8,9 @@ import pandas as pd
 import pytest
 from matplotlib.image import imread
 
-from bioswim.analysis.figure_files import DPI, panel_grid, save
+from bioswim.analysis.figure_files import DPI, figure_title, panel_grid, save
 from bioswim.analysis.labels import axis_label, value_label, values_label
-from bioswim.analysis.plots import cross_heatmap, metric_vs_sweep
+from bioswim.analysis.plots import cross_heatmap, metric_vs_sweep, path_tracking
 
 
 @pytest.mark.parametrize(
@@ -86,3 +86,30 @@ def test_a_groups_band_is_found_whether_its_key_is_spaced_or_not():
     bands = {"gait=synchronous": 6.0, "gait=alternate": 1.0}
     assert of_group(bands, "gait = alternate") == 1.0 and of_group(bands, "gait=synchronous") == 6.0
     assert of_group(bands, "gait = other") is None and of_group(None, "gait = alternate") is None
+
+
+def test_a_figure_title_is_drawn_above_the_panels_and_wraps_inside_a_narrow_figure(tmp_path):
+    title = "Fish: speed against command frequency per waveform and amplitude (Fig. 5)"
+    fig, ax = plt.subplots(figsize=(4.2, 3.6))
+    ax.plot([0, 1], [0, 1])
+    with figure_title(title):
+        save(fig, tmp_path / "f.png")
+    lines = fig.get_suptitle().splitlines()
+    assert len(lines) == 2 and " ".join(lines) == title  # 4.2 in holds about 50 characters a line
+    assert fig.texts[0].get_window_extent().y0 > ax.get_window_extent().y1  # above the panel, not over it
+    fig, _ = plt.subplots()
+    save(fig, tmp_path / "untitled.png")
+    assert fig.get_suptitle() == ""  # outside a study's figure loop, a figure keeps the title it was given
+
+
+def test_a_path_figure_draws_the_shared_desired_path_once(tmp_path):
+    runs = pd.DataFrame({"run": ["a", "b"], "seed": [0, 1], "status": ["ok", "ok"]})
+    tables = {
+        "points": pd.DataFrame({"point": ["A"], "x_m": [1.0], "y_m": [0.5]}),
+        "path": pd.DataFrame({"x_m": [0.0, 1.0, 2.0], "y_m": [0.0, 0.5, 0.5]}),
+        "metrics": pd.DataFrame({"x": [0.0, 1.0], "y": [0.0, 0.4]}),
+    }
+    records = SimpleNamespace(summary=runs, table=lambda run, name="metrics": tables[name])
+    path_tracking(records, tmp_path / "path.png")
+    svg = (tmp_path / "path.svg").read_text()
+    assert svg.count(">desired<") == 1 and svg.count(">actual (seed ") == 2

@@ -39,7 +39,8 @@ claims:
       min_fraction: 1.0
 figures:
   - file: best_frequency.png
-    caption: best frequency against amplitude
+    title: best frequency against amplitude
+    caption: the frequency of the fastest mean speed, per waveform
     plot:
       _target_: bioswim.analysis.plots.optimum_vs
       metric: mean_speed

@@ -134,3 +134,10 @@ def test_report_on_a_read_only_mount_writes_nothing(study, tmp_path, capsys):
         assert files_of(study) == before
     finally:
         subprocess.run(["umount", str(mount)], check=False)
+
+
+@pytest.mark.parametrize(("count", "text"), [(0, "0 runs"), (1, "1 run"), (2, "2 runs")])
+def test_counts_read_in_plain_english(count, text):
+    from bioswim.wording import counted
+
+    assert counted(count, "run") == text

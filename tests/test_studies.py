@@ -82,8 +82,8 @@ def test_mean_over_seeds_per_group_of_the_selected_rows():
 
 
 def unlabelled_axes(fig) -> list[str]:
-    """The panels of a figure lacking the axis label their place in the grid calls for (colorbars excepted)."""
-    missing = []
+    """What a figure lacks: its title, and the axis labels its panels' places in the grid call for (colorbars aside)."""
+    missing = [] if fig.get_suptitle() else ["no title"]
     for ax in fig.axes:
         if not ax.axison or ax.get_label() == "<colorbar>":
             continue
@@ -103,8 +103,8 @@ def drawn_figures(monkeypatch) -> dict[str, list[str]]:
     drawn, real = {}, figure_files.save
 
     def recording(fig, path):
+        real(fig, path)  # the title is drawn as the figure is saved
         drawn[path.name] = unlabelled_axes(fig)
-        real(fig, path)
 
     for module in (plots, plots_learning):
         monkeypatch.setattr(module, "save", recording)

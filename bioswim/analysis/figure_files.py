@@ -1,9 +1,10 @@
-"""Figure files: every figure is saved through here, with the study's profile in its corner when it is not `full`."""
+"""Figure files: every figure is saved through here, with its title, and a corner mark unless the profile is `full`."""
 
 from __future__ import annotations
 
 import io
 import math
+import textwrap
 from contextlib import contextmanager
 from contextvars import ContextVar
 from pathlib import Path
@@ -18,6 +19,7 @@ from bioswim.records import write_atomic
 plt.rcParams["svg.fonttype"] = "none"  # SVG text stays text: searchable, and editable for a paper's figure
 
 CORNER_MARK: ContextVar[str | None] = ContextVar("corner_mark", default=None)  # set by figure_mark
+TITLE: ContextVar[str | None] = ContextVar("title", default=None)  # set by figure_title
 
 
 def placeholder_figure(path: Path, message: str) -> None:
@@ -29,16 +31,27 @@ def placeholder_figure(path: Path, message: str) -> None:
 
 
 @contextmanager
-def figure_mark(text: str | None):
-    """Within this block every saved figure carries `text` in its lower right corner (a profile's name)."""
-    token = CORNER_MARK.set(text)
+def holding(variable: ContextVar[str | None], text: str | None):
+    """Within this block `variable` is `text`; after it, what it was."""
+    token = variable.set(text)
     try:
         yield
     finally:
-        CORNER_MARK.reset(token)
+        variable.reset(token)
+
+
+def figure_mark(text: str | None):
+    """Within this block every saved figure carries `text` in its lower right corner (a profile's name)."""
+    return holding(CORNER_MARK, text)
+
+
+def figure_title(text: str | None):
+    """Within this block every saved figure carries `text` as its title, above all its panels."""
+    return holding(TITLE, text)
 
 
 DPI = 200  # PNG resolution; the SVG beside it is resolution-free
+TITLE_CHARACTERS_PER_INCH = 12  # chosen: about what a 10-pt title fits, so a long title wraps inside a narrow figure
 MAX_COLUMNS = 3  # chosen: at most three panels side by side, so that a figure of many keeps a page's proportions
 
 
@@ -60,7 +73,10 @@ def panel_grid(count: int, panel_in: tuple[float, float], **options):
 
 
 def save(fig, path: Path) -> None:
-    """Write a figure to a PNG file and an SVG beside it (with the corner mark, if one is set) and free it."""
+    """Write a figure to a PNG file and an SVG beside it (with the title and corner mark, if set) and free it."""
+    if TITLE.get():
+        width = max(20, int(fig.get_figwidth() * TITLE_CHARACTERS_PER_INCH))
+        fig.suptitle(textwrap.fill(TITLE.get(), width), fontsize=10)
     fig.tight_layout()
     if CORNER_MARK.get():
         fig.text(0.995, 0.005, CORNER_MARK.get(), ha="right", va="bottom", fontsize=8, color="firebrick", alpha=0.8)

@@ -20,6 +20,7 @@ from bioswim.analysis.figure_files import panel_grid, save
 from bioswim.analysis.labels import axis_label, value_label, values_label
 from bioswim.analysis.statistics import mean_interval
 from bioswim.analysis.tables import cross_table, ok_runs, optimum_table, paper_cell, seed_mean
+from bioswim.wording import counted
 
 
 def metric_vs_sweep(
@@ -103,7 +104,7 @@ def learning_curve(records, path: Path, x: str = "env_steps", y: str = "eval_ret
         values = np.array([np.interp(steps, c[x], c[y]) for c in curves])
         bands = [mean_interval(column) for column in values.T]
         mean = [band.estimate for band in bands]
-        (line,) = ax.plot(steps, mean, label=f"{label} (n = {len(curves)} seeds, 95% CI)".strip())
+        (line,) = ax.plot(steps, mean, label=f"{label} (n = {counted(len(curves), 'seed')}, 95% CI)".strip())
         low, high = [band.low for band in bands], [band.high for band in bands]
         ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.25)
     ax.set_xlabel(axis_label(x))
@@ -333,23 +334,22 @@ def cross_heatmap(
 
 def path_tracking(records, path: Path, points_table: str = "points", path_table: str = "path") -> None:
     """The desired path and each run's trajectory in the plane, the named points marked (seed 002, Fig. 9)."""
-    fig, ax = plt.subplots(figsize=(5.6, 4.2))
-    for label, rows in groups_of(records.summary, []):
-        del label
-        for _, row in rows.iterrows():
-            desired = records.table(row["run"], path_table)
-            actual = records.table(row["run"])
-            points = records.table(row["run"], points_table)
-            ax.plot(desired["x_m"], desired["y_m"], "k--", lw=1, label="desired")
-            ax.plot(actual["x"], actual["y"], lw=1.4, label=f"actual (seed {row['seed']})")
-            ax.plot(points["x_m"], points["y_m"], "ro")
-            for _, point in points.iterrows():
-                ax.annotate(
-                    str(point["point"]), (point["x_m"], point["y_m"]), xytext=(6, -10), textcoords="offset points"
-                )
+    fig, ax = plt.subplots(figsize=(6.6, 3.4))
+    runs = [row for _, rows in groups_of(records.summary, []) for _, row in rows.iterrows()]
+    for row in runs:
+        actual = records.table(row["run"])
+        ax.plot(actual["x"], actual["y"], lw=1.2, label=f"actual (seed {row['seed']})")
+    if runs:  # every run follows the same desired path through the same points: drawn once, over the runs
+        desired = records.table(runs[0]["run"], path_table)
+        points = records.table(runs[0]["run"], points_table)
+        ax.plot(desired["x_m"], desired["y_m"], "k--", lw=1.2, label="desired")
+        ax.plot(points["x_m"], points["y_m"], "ro")
+        for _, point in points.iterrows():
+            ax.annotate(str(point["point"]), (point["x_m"], point["y_m"]), xytext=(6, -10), textcoords="offset points")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if runs:
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)  # beside the paths
     save(fig, path)

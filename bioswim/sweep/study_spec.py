@@ -83,10 +83,11 @@ class Value(Strict):
 
 
 class Figure(Strict):
-    """A figure of the study: the file it is drawn to and the plot function that draws it."""
+    """A figure of the study: the file it is drawn to, its title, its caption and the plot function that draws it."""
 
     file: str
-    caption: str
+    title: str  # drawn above the figure: what it shows, and the paper's figure it reproduces
+    caption: str  # the report's line under it: how it is drawn
     plot: Callable_
 
 

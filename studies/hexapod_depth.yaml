@@ -3,12 +3,10 @@
 paper: 002_c1c7387fa6a9a991.txt
 figure: Fig. 10
 description: PID depth profile (dive to 0.5 m, hold, surface to 0.1 m)
-runtime: about 2.5 s for the whole process (the mission itself 0.07 s)
+runtime: about 2.5 s for the whole process (the mission itself 0.12 s)
 robot: hexapod_water
-task: underwater_mission
+task: depth_hold
 algo: pid_depth
-overrides:
-  task.duration_s: 55.0  # the profile: 5 s at 0.1 m, dive and hold to 35 s, then surface
 seeds: [0]
 deterministic: the model, the PID and the commands have no randomness, so every seed gives the same result
 profiles:

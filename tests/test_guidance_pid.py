@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from bioswim.control.guidance import PAPER_POINTS, LineOfSight, logistic_through, sigmoid_curve, sigmoid_path
-from bioswim.control.hexapod_pilot import DepthPilot, PathPilot, depth_profile, path_deviation, point_errors
+from bioswim.control.hexapod_pilot import PathPilot, path_deviation, point_errors
 from bioswim.control.pid import PID, wrap_angle
 from bioswim.entries import make_robot
 
@@ -195,18 +195,3 @@ def test_path_pilot_tracks_the_sigmoid_path_within_the_circle_of_acceptance():
     deviation = path_deviation(series).max()
     print(f"max deviation {deviation:.3f} m, mission {series['t'][-1]:.1f} s sim, {wall:.2f} s wall")
     assert deviation < 0.13  # between the points too, the hexapod stays as close to the path as at them
-
-
-def test_depth_profile_steps():
-    assert [depth_profile(t) for t in (0.0, 4.99, 5.0, 34.9, 35.0, 60.0)] == [0.1, 0.1, 0.5, 0.5, 0.1, 0.1]
-
-
-def test_depth_pilot_dives_holds_and_surfaces():
-    pilot = DepthPilot()
-    series = pilot.run(make_robot("hexapod_water"), 55.0)
-    m = pilot.metrics(series)
-    print({k: round(v, 4) for k, v in m.items()})
-    assert m["hold_error_m"] <= 0.02
-    assert 0.04 <= m["descent_speed_m_s"] <= 0.08
-    assert np.all(series["z"] >= 0.0)
-    assert m["min_depth_after_surfacing_m"] > 0.0  # it did not shoot up to the surface

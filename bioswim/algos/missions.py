@@ -1,4 +1,4 @@
-"""The hexapod's underwater missions as algos (seed 002): LOS + PID along the sigmoid path, PID depth profile.
+"""The hexapod's underwater missions as algos (seed 002): LOS + PID along the sigmoid path, PID on a depth profile.
 
 Thin wrappers of `bioswim.control.hexapod_pilot` whose keyword arguments are config (lists for the gains).
 """
@@ -13,8 +13,9 @@ import numpy as np
 from pydantic import Field
 
 from bioswim.control.guidance import PAPER_POINTS, sigmoid_curve, sigmoid_path
-from bioswim.control.hexapod_pilot import DepthPilot, PathPilot, point_errors
-from bioswim.quantities import Duration, DurationOrZero, Length, LengthOrZero, SignedCoefficient, Speed
+from bioswim.control.hexapod_pilot import DEPTH_GAINS, DepthPilot, PathPilot, point_errors
+from bioswim.evaluate.episodes import run_episode
+from bioswim.quantities import Duration, Length, SignedCoefficient, Speed
 
 Gains = Annotated[list[SignedCoefficient], Field(min_length=3, max_length=3)]
 # the paper's errors at A, B, C (seed 002): tracking (m) and heading (deg)
@@ -71,32 +72,14 @@ class PathMission:
 
 
 class DepthMission:
-    """Dive to a depth, hold, surface to a shallower one, with PID on the heave force: the profile's figures."""
+    """Follow the depth task's profile (dive, hold, surface) with PID on the heave force: the profile's figures."""
 
-    def __init__(
-        self,
-        *,
-        depth_gains: Gains | None,
-        start_depth_m: LengthOrZero,
-        dive_depth_m: Length,
-        surface_depth_m: LengthOrZero,
-        dive_at_s: DurationOrZero,
-        surface_at_s: Duration,
-        control_period_s: Duration,
-    ) -> None:
-        options = {"depth_gains": tuple(depth_gains)} if depth_gains is not None else {}
-        self.pilot = DepthPilot(
-            start_depth_m=start_depth_m,
-            dive_depth_m=dive_depth_m,
-            surface_depth_m=surface_depth_m,
-            dive_at_s=dive_at_s,
-            surface_at_s=surface_at_s,
-            control_period_s=control_period_s,
-            **options,
-        )
+    def __init__(self, *, depth_gains: Gains | None) -> None:
+        self.depth_gains = tuple(depth_gains) if depth_gains is not None else DEPTH_GAINS
 
     def execute(self, task, seed: int, run_dir: Path) -> tuple[dict[str, Any], dict[str, dict[str, np.ndarray]]]:
-        """Fly the depth profile: hold error, descent speed, overshoots, and the depth series."""
-        del seed, run_dir
-        series = self.pilot.run(task.robot, task.duration_s)
-        return self.pilot.metrics(series), {"metrics": series}
+        """Fly the profile through the task: hold error, descent speed, overshoots, and the depth series."""
+        del run_dir  # nothing to save beyond the tables
+        pilot = DepthPilot(task.heave_limit_n, task.control_dt_s, self.depth_gains)
+        metrics, series = run_episode(task, pilot.act, seed=seed)
+        return metrics, {"metrics": series}

@@ -1,8 +1,9 @@
 """Thin pilots for the underwater hexapod (seed 002): LOS + yaw PID + surge PID, and a depth PID on a profile.
 
-Both pilots sample the robot every `control_period_s` (chosen: 0.05 s, a 20 Hz loop of a small robot's
-controller), hold the thrust between samples and return the time series of a mission. Thrust limits come from
-the robot. The gains are chosen from the default robot's inertia and damping (not fitted to the paper's numbers):
+The path pilot samples the robot every `control_period_s` (chosen: 0.05 s, a 20 Hz loop of a small robot's
+controller), holds the thrust between samples and returns the time series of a mission; the depth pilot is a
+policy of the depth task (`bioswim.tasks.depth_hold`), which holds its force a control step. Thrust limits come
+from the robot. The gains are chosen from the default robot's inertia and damping (not fitted to the paper's numbers):
 
 - yaw: moment = PID on ψ_e = wrap(ψ_LOS − ψ) with the measured yaw rate as the derivative; kp 0.1 N·m/rad and
   kd 0.08 N·m·s/rad give a closed loop near 1.4 rad/s, damping ratio ≈ 0.7 with N_r, for I_z − N_ṙ = 0.05 kg·m².
@@ -20,6 +21,8 @@ from bioswim.control.guidance import PAPER_POINTS, LineOfSight, sigmoid_curve, s
 from bioswim.control.pid import PID, wrap_angle
 from bioswim.robots.hexapod_water import HexapodWater
 
+DEPTH_GAINS = (4.0, 0.5, 4.0)  # depth PID kp, ki, kd (N/m, N/(m·s), N·s/m); chosen, as the module's docstring says
+
 
 def _nstep(robot: HexapodWater, control_period_s: float) -> int:
     """Robot steps per control sample."""
@@ -36,7 +39,7 @@ class PathPilot:
         speed_m_s: float = 0.08,
         yaw_gains: tuple[float, float, float] = (0.1, 0.01, 0.08),
         surge_gains: tuple[float, float, float] = (3.0, 1.5, 0.0),
-        depth_gains: tuple[float, float, float] = (4.0, 0.5, 4.0),
+        depth_gains: tuple[float, float, float] = DEPTH_GAINS,
         hold_depth_m: float = 0.3,
         control_period_s: float = 0.05,
         along_track_fallback: bool = True,
@@ -131,87 +134,14 @@ def path_deviation(series: dict[str, np.ndarray], x_start_m: float = 0.0, x_end_
     return np.array([np.min(np.hypot(*(curve - p).T)) for p in samples])
 
 
-def depth_profile(
-    t: float,
-    start_depth_m: float = 0.1,
-    dive_depth_m: float = 0.5,
-    surface_depth_m: float = 0.1,
-    dive_at_s: float = 5.0,
-    surface_at_s: float = 35.0,
-) -> float:
-    """Commanded depth z_d(t): start depth, a step to the dive depth at dive_at_s, a step up at surface_at_s (m)."""
-    if t < dive_at_s:
-        return start_depth_m
-    if t < surface_at_s:
-        return dive_depth_m
-    return surface_depth_m
-
-
 class DepthPilot:
-    """Depth PID on the heave force following `depth_profile` (dive to 0.5 m, hold, surface to 0.1 m)."""
+    """Depth PID on the heave force: the depth task's observation [z_d − z, w, z, z_d] in, its action out."""
 
-    def __init__(
-        self,
-        depth_gains: tuple[float, float, float] = (4.0, 0.5, 4.0),
-        start_depth_m: float = 0.1,
-        dive_depth_m: float = 0.5,
-        surface_depth_m: float = 0.1,
-        dive_at_s: float = 5.0,
-        surface_at_s: float = 35.0,
-        control_period_s: float = 0.05,
-    ) -> None:
-        self.depth_gains = depth_gains
-        self.profile = {
-            "start_depth_m": start_depth_m,
-            "dive_depth_m": dive_depth_m,
-            "surface_depth_m": surface_depth_m,
-            "dive_at_s": dive_at_s,
-            "surface_at_s": surface_at_s,
-        }
-        self.control_period_s = control_period_s
+    def __init__(self, heave_limit_n: float, control_period_s: float, depth_gains: tuple[float, float, float]) -> None:
+        self.heave_limit_n = heave_limit_n
+        self.pid = PID(*depth_gains, output_limit=heave_limit_n, dt=control_period_s)
 
-    def commanded_depth(self, t: float) -> float:
-        """z_d(t) of this pilot's profile (m)."""
-        return depth_profile(t, **self.profile)
-
-    def run(self, robot: HexapodWater, duration_s: float = 55.0) -> dict[str, np.ndarray]:
-        """Reset the robot at rest at the start depth and fly the depth profile for duration_s."""
-        robot.reset(pose=(0.0, 0.0, self.profile["start_depth_m"], 0.0))
-        dt = self.control_period_s
-        nstep = _nstep(robot, dt)
-        depth = PID(*self.depth_gains, output_limit=float(robot.thrust_limit[2]), dt=dt)
-        rows = []
-        while robot.time_s() < duration_s - 1e-9:
-            t, z, w = robot.time_s(), robot.depth(), robot.body_velocity()[2]
-            z_d = self.commanded_depth(t)
-            force = depth.update(z_d, z, measurement_rate=w)
-            rows.append([t, z, z_d, w, force])
-            robot.step(np.array([0.0, 0.0, force, 0.0]), nstep)
-        return dict(zip(("t", "z", "z_d", "w", "tau_z"), np.array(rows).T, strict=True))
-
-    def metrics(self, series: dict[str, np.ndarray]) -> dict[str, float]:
-        """Hold error, descent speed, dive overshoot and surfacing figures of a run.
-
-        hold_error_m: the largest |z − z_d| over the second half of the hold (steady state); descent speed:
-        the mean speed between 10 % and 90 % of the dive step; dive_overshoot_m: the largest z − dive depth;
-        min_depth_after_surfacing_m: the shallowest z after the surfacing command (0 means it hit the surface).
-        """
-        p = self.profile
-        t, z = series["t"], series["z"]
-        hold = (t >= 0.5 * (p["dive_at_s"] + p["surface_at_s"])) & (t < p["surface_at_s"])
-        diving = (t >= p["dive_at_s"]) & (t < p["surface_at_s"])
-        rising = t >= p["surface_at_s"]
-        span = p["dive_depth_m"] - p["start_depth_m"]
-        lo, hi = p["start_depth_m"] + 0.1 * span, p["start_depth_m"] + 0.9 * span
-        td, zd = t[diving], z[diving]
-        reached = bool((zd >= lo).any() and (zd >= hi).any())
-        t_lo = float(td[np.argmax(zd >= lo)]) if reached else math.nan
-        t_hi = float(td[np.argmax(zd >= hi)]) if reached else math.nan
-        return {
-            "hold_error_m": float(np.max(np.abs(z[hold] - p["dive_depth_m"]))),
-            "hold_mean_error_m": float(np.mean(z[hold] - p["dive_depth_m"])),
-            "descent_speed_m_s": (hi - lo) / (t_hi - t_lo),
-            "dive_overshoot_m": float(np.max(z[diving]) - p["dive_depth_m"]),
-            "min_depth_after_surfacing_m": float(np.min(z[rising])) if rising.any() else math.nan,
-            "surfacing_overshoot_m": float(p["surface_depth_m"] - np.min(z[rising])) if rising.any() else math.nan,
-        }
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        """The heave force over its limit, in [−1, 1], that the PID asks for (derivative: the measured w)."""
+        _, w, z, z_d = (float(x) for x in observation)
+        return np.array([self.pid.update(z_d, z, measurement_rate=w) / self.heave_limit_n], dtype=np.float32)

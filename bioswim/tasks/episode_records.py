@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 PITCH_SERIES = ("step", "t_s", "action", "pitch_deg", "forward_speed", "x_m", "reward")  # a beaver episode's columns
+DEPTH_SERIES = ("t", "z", "z_d", "w", "tau_z")  # a depth episode's: time, depth, commanded depth, heave speed, force
 
 
 class SwimRecord:
@@ -119,3 +120,29 @@ class WalkRecord:
             "terrain_roughness_h": float(self.task.robot.terrain_roughness_h),
         }
         return metrics, series
+
+
+class DepthRecord:
+    """One depth episode: the state at the start of each control step and the heave force held from it."""
+
+    def __init__(self, task) -> None:
+        self.task = task
+        self.rows: list[list[float]] = []
+        self._state = self._now()
+
+    def _now(self) -> list[float]:
+        robot = self.task.robot
+        t = robot.time_s()
+        return [t, robot.depth(), self.task.profile.commanded(t), float(robot.body_velocity()[2])]
+
+    def add(self, action, reward: float, info: dict) -> None:
+        """Record the step just taken: its start state, the force it held; then the state it ended in."""
+        del reward, info
+        self.rows.append([*self._state, float(self.task.robot.applied_thrust()[2])])
+        self._state = self._now()
+
+    def result(self) -> tuple[dict[str, float], dict[str, np.ndarray]]:
+        """The episode's depth metrics and its series (DEPTH_SERIES), one row per control step."""
+        table = np.asarray(self.rows, dtype=float).reshape(len(self.rows), len(DEPTH_SERIES))
+        series = dict(zip(DEPTH_SERIES, table.T, strict=True))
+        return self.task.profile.metrics(series["t"], series["z"]), series

@@ -28,6 +28,7 @@ ENVS: dict[str, dict[str, Any]] = {  # id → the task and robot entries (conf/)
     "bioswim/BeaverPitch-v0": {"task": "pitch_hold_sync", "robot_entry": "beaver"},
     "bioswim/BeaverPitchAlternate-v0": {"task": "pitch_hold_alternate", "robot_entry": "beaver"},
     "bioswim/HexapodTerrain-v0": {"task": "terrain_walk", "robot_entry": "hexapod"},
+    "bioswim/HexapodDepth-v0": {"task": "depth_hold", "robot_entry": "hexapod_water"},
 }
 
 

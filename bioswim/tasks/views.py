@@ -1,7 +1,7 @@
-"""Pictures of a robot's current state: a MuJoCo robot from a camera tracking its root body, the ODE fish from above.
+"""Pictures of a robot's current state: a MuJoCo robot from a tracking camera, the ODE fish from above, and so on.
 
 A MuJoCo robot is drawn by `mujoco.Renderer` (headless with MUJOCO_GL=egl), shadows and reflections off; the
-ODE fish as the simulator's top view (seed 001, Fig. 4).
+ODE fish as the simulator's top view (seed 001, Fig. 4); the underwater hexapod's 4-DOF model from the side.
 """
 
 from __future__ import annotations
@@ -11,12 +11,16 @@ from collections.abc import Callable
 import numpy as np
 
 from bioswim.tasks.fish_drawing import FishDrawing
+from bioswim.tasks.hexapod_drawing import HexapodSideView
 
 
 def robot_view(robot, height: int, width: int) -> tuple[Callable[[], np.ndarray], Callable[[], None]]:
     """A function that draws the robot's current state as an RGB image (height, width, 3), and one that frees it."""
     if hasattr(robot, "model"):
         return mujoco_view(robot, height, width)
+    if hasattr(robot, "depth"):
+        side = HexapodSideView(height, width)
+        return (lambda: side.draw(float(robot.position()[0]), robot.depth())), (lambda: None)
     drawing = FishDrawing(height, width)
     return (lambda: drawing.draw(robot.position(), robot.fin_angle())), (lambda: None)
 

@@ -182,22 +182,24 @@ def linked_run_folder(study_dir: Path, run_names: list[str]) -> Path | None:
 
 
 def write_series(path: Path, columns: dict[str, Any]) -> None:
-    """Write equal-length columns as CSV: numbers at full precision, anything else (a waveform's name) as text."""
-    names = list(columns)
-    if not names:
+    """Write equal-length columns as CSV with pandas: floats at full precision, integers as integers, text quoted.
+
+    Floats are written as float64, so a float32 column's values read back exactly; text holding a comma or a
+    quote is quoted (the csv module's minimal quoting).
+    """
+    import pandas as pd  # here, not at the top: the records layer is imported by every run before it needs pandas
+
+    if not columns:
         write_atomic(path, "")
         return
-    cells = [format_column(np.asarray(columns[n])) for n in names]
-    lines = [",".join(names)]
-    lines.extend(",".join(row) for row in zip(*cells, strict=True))
-    write_atomic(path, "\n".join(lines) + "\n")
+    frame = pd.DataFrame({name: as_column(values) for name, values in columns.items()})
+    write_atomic(path, frame.to_csv(index=False, lineterminator="\n"))
 
 
-def format_column(values: np.ndarray) -> list[str]:
-    """One CSV column: numbers as repr of their float (round-trips exactly), anything else as text."""
-    if values.dtype.kind in "iuf":
-        return list(map(repr, values.astype(float).tolist()))
-    return list(map(str, values.tolist()))
+def as_column(values: Any) -> np.ndarray:
+    """One column's values: floats widened to float64 (exact in CSV), integers, booleans and text as they are."""
+    array = np.asarray(values)
+    return array.astype(np.float64) if array.dtype.kind == "f" else array
 
 
 def settle_stale_runs(study_dir: Path, run_names: list[str], rerun_stale: bool) -> None:

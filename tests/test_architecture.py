@@ -31,7 +31,7 @@ LAYERS = [
     {"run"},
     {"render", "report", "status"},
     {"study", "reproduction"},
-    {"study_runner"},
+    {"study_runner", "export"},  # export: a study folder's tables as LaTeX or CSV
     {"cli"},
 ]
 LAYER_OF = {room: level for level, rooms in enumerate(LAYERS) for room in rooms}

@@ -4,6 +4,7 @@ import json
 import os
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from bioswim.errors import ConfigError
@@ -58,6 +59,16 @@ def test_series_are_written_at_full_precision(tmp_path):
     write_series(tmp_path / "m.csv", {"t": np.array([0.1, 0.2]), "x": np.array([1 / 3, 2.0])})
     lines = (tmp_path / "m.csv").read_text().splitlines()
     assert lines == ["t,x", "0.1,0.3333333333333333", "0.2,2.0"]
+
+
+def test_series_keep_integers_as_integers_quote_text_and_read_float32_back_exactly(tmp_path):
+    single = np.array([0.1, 1 / 3], dtype=np.float32)
+    columns = {"step": np.array([0, 1]), "label": np.array(["a, b", 'say "hi"']), "x": single}
+    write_series(tmp_path / "m.csv", columns)
+    assert (tmp_path / "m.csv").read_text().splitlines()[1].startswith('0,"a, b",')
+    frame = pd.read_csv(tmp_path / "m.csv")
+    assert frame["step"].dtype.kind == "i" and list(frame["label"]) == ["a, b", 'say "hi"']
+    assert frame["x"].tolist() == single.astype(float).tolist()
 
 
 def finished_run(tmp_path):

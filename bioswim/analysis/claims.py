@@ -21,13 +21,12 @@ from bioswim.analysis.statistics import (
     HOLDS,
     INCONCLUSIVE,
     Interval,
+    bootstrap_interval,
     combine,
     decide,
     difference_interval,
     mean_interval,
-    percentile_interval,
     ratio_interval,
-    resample,
 )
 from bioswim.analysis.tables import group_label, ok_runs
 
@@ -323,8 +322,8 @@ def smallest_relative_spread(summary: pd.DataFrame, parameters: list[str], targe
         if len(rows) < BOOTSTRAP_MIN_RUNS:
             entry.update(verdict=INCONCLUSIVE, note=f"{len(rows)} repeats: a spread needs ≥ {BOOTSTRAP_MIN_RUNS}")
         else:
-            margins = spread_margin(resample(values, 0), index)
-            low, high = percentile_interval(margins)
+            # resampled: parameters × [resamples ×] runs; spread_margin takes [resamples ×] runs × parameters
+            low, high = bootstrap_interval((values.T,), lambda x, axis: spread_margin(np.moveaxis(x, 0, -1), index))
             entry.update(margin=round(float(spread_margin(values, index)), 4), interval=[round(low, 4), round(high, 4)])
             entry["verdict"] = HOLDS if low > 0 else FAILS if high <= 0 else INCONCLUSIVE
         measured[label] = entry

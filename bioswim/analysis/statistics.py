@@ -1,9 +1,9 @@
 """Statistics across seeds: a statistic's estimate and its 95% interval, and the verdict it supports.
 
 The unit of replication is a run (one seed of one configuration). Intervals follow one rule everywhere:
-a percentile bootstrap over runs where there are at least 5, a t-interval (Welch's for a difference, the
-delta method for a ratio) where there are 2 to 4, and none for a single run. The estimate is the mean, or the
-interquartile mean (IQM, the mean of the middle half) where there are at least 10 runs.
+a percentile bootstrap over runs where there are at least 5 (`scipy.stats.bootstrap`), a t-interval (Welch's
+for a difference, the delta method for a ratio) where there are 2 to 4, and none for a single run. The
+estimate is the mean, or the interquartile mean (IQM, the mean of the middle half) where there are at least 10.
 """
 
 from __future__ import annotations
@@ -50,17 +50,36 @@ def iqm(values: np.ndarray, axis: int = -1) -> np.ndarray:
     return stats.trim_mean(values, 0.25, axis=axis)
 
 
-def percentile_interval(resampled: np.ndarray) -> tuple[float, float]:
-    """The central 95% of a statistic's bootstrap distribution."""
-    tail = 100.0 * (1.0 - CONFIDENCE) / 2.0  # quantiles of the sample itself, so that an infinite one stays so
-    low = np.percentile(resampled, tail, method="inverted_cdf")
-    return float(low), float(np.percentile(resampled, 100.0 - tail, method="inverted_cdf"))
+def bootstrap_interval(samples: tuple[np.ndarray, ...], statistic, axis: int = -1) -> tuple[float, float]:
+    """The percentile 95% interval of statistic(*samples, axis=...) over runs, each sample resampled on its own.
+
+    `scipy.stats.bootstrap` draws the RESAMPLES resamples (seeded, so reports are reproducible); the interval's
+    ends are quantiles of its bootstrap distribution read by the inverted CDF (values it holds), so that an
+    infinite statistic (a ratio to a resampled reference that is not positive) stays infinite.
+    """
+    from scipy import stats
+
+    with np.errstate(invalid="ignore"):  # scipy's own interval of a distribution with infinities: not used
+        result = stats.bootstrap(
+            samples,
+            statistic,
+            n_resamples=RESAMPLES,
+            confidence_level=CONFIDENCE,
+            method="percentile",
+            paired=False,
+            vectorized=True,
+            axis=axis,
+            rng=np.random.default_rng(0),
+        )
+    tail = 100.0 * (1.0 - CONFIDENCE) / 2.0
+    distribution = result.bootstrap_distribution
+    low = np.percentile(distribution, tail, method="inverted_cdf")
+    return float(low), float(np.percentile(distribution, 100.0 - tail, method="inverted_cdf"))
 
 
-def resample(values: np.ndarray, seed: int) -> np.ndarray:
-    """RESAMPLES bootstrap samples of the values, (RESAMPLES, n), seeded so that reports are reproducible."""
-    picks = np.random.default_rng(seed).integers(0, len(values), size=(RESAMPLES, len(values)))
-    return values[picks]
+def mean_of(values: np.ndarray, axis: int = -1) -> np.ndarray:
+    """The mean along an axis (the bootstrap's statistic)."""
+    return values.mean(axis=axis)
 
 
 def t_quantile(dof: float) -> float:
@@ -77,11 +96,11 @@ def mean_interval(values) -> Interval:
     if n == 0:
         raise ValueError("no values")
     if n >= IQM_MIN_RUNS:
-        low, high = percentile_interval(iqm(resample(data, 0)))
+        low, high = bootstrap_interval((data,), iqm)
         return Interval(float(iqm(data)), low, high, n, "bootstrap", "IQM")
     mean = float(data.mean())
     if n >= BOOTSTRAP_MIN_RUNS:
-        low, high = percentile_interval(resample(data, 0).mean(axis=1))
+        low, high = bootstrap_interval((data,), mean_of)
         return Interval(mean, low, high, n, "bootstrap")
     if n == 1:
         return Interval(mean, mean, mean, 1, "one run")
@@ -108,7 +127,7 @@ def two_sample_interval(a: np.ndarray, b: np.ndarray, of_means, scales: tuple[fl
     estimate = float(of_means(a.mean(), b.mean()))
     n = min(len(a), len(b))
     if n >= BOOTSTRAP_MIN_RUNS:
-        low, high = percentile_interval(of_means(resample(a, 0).mean(axis=1), resample(b, 1).mean(axis=1)))
+        low, high = bootstrap_interval((a, b), lambda x, y, axis: of_means(x.mean(axis=axis), y.mean(axis=axis)))
         return Interval(estimate, low, high, n, "bootstrap", statistic)
     if n < 2:
         return Interval(estimate, estimate, estimate, n, "one run", statistic)

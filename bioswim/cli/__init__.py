@@ -21,6 +21,7 @@ bioswim run ... --dry-run | --cfg job      the sweep's runs and what would happe
 bioswim reproduce [STUDY ...] [profile=P]  run every study (or those named), write outputs/REPRODUCTION.md
 bioswim status PATH                        runs finished, failed, running and left in a study folder; time left
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
+bioswim export PATH --tables latex|csv     write the study's tables (claims, values, its own) to PATH/tables/
 bioswim render RUN [--out FILE.gif|.mp4]   animate an evaluation episode of a run (runs/<...> folder)
 bioswim fit fin|thrust|drag TABLE --out DIR  fit the fish model to recorded tables (fit synthesize: test data)
 bioswim fit beaver --out DIR               identify the beaver's pitch dynamics from the paper's open-loop ranges"""
@@ -54,6 +55,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     status.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_droq")
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
+    export = commands.add_parser("export", help="write a study folder's tables as LaTeX or CSV into PATH/tables/")
+    export.add_argument("path", type=Path, help="the study folder, e.g. outputs/hexapod_terrain")
+    export.add_argument("--tables", required=True, metavar="latex|csv", help="the tables' format")
     add_fit_parser(commands)
     render = commands.add_parser("render", help="animate an evaluation episode of a run")
     render.add_argument("run", type=Path, help="a run folder, e.g. outputs/fish_ppo/runs/algo=ppo,seed=0,...")
@@ -79,6 +83,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             print("\n".join(study_status(args.path)))
             return 0
+        if args.command == "export":
+            return export_command(args.path, args.tables)
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
         if args.command == "fit":
@@ -233,6 +239,22 @@ def report_command(path: Path) -> int:
     outcome = aggregate(path, out)
     print_outcome(path, outcome)
     return 0 if outcome.all_ok() else 1
+
+
+def export_command(path: Path, table_format: str) -> int:
+    """Write a study folder's tables; a running study's go to PATH/partial/, a read-only folder gets none."""
+    from bioswim.export import export_tables
+    from bioswim.lock import lock_holder
+
+    if path.is_dir() and not os.access(path, os.W_OK):
+        raise ConfigError(f"{path} is read-only: its tables cannot be written there; copy the folder and export that")
+    holder = lock_holder(path) if path.is_dir() else None
+    out = path if holder is None else path / "partial"
+    if holder is not None:
+        print(f"bioswim: {path} is running (pid {holder}): its partial tables go to {out}/", file=sys.stderr)
+    for written in export_tables(path, table_format, out):
+        print(written)
+    return 0
 
 
 def render_command(run_dir: Path, out: Path | None, fps: float) -> int:

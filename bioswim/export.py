@@ -1,0 +1,105 @@
+"""`bioswim export PATH --tables latex|csv`: a study folder's tables as files ready for a paper, in PATH/tables/.
+
+The claims (the paper's value, the threshold, what was measured with its interval and runs, the verdict), the
+values the paper only reports, and each table the study file names, as report.md shows them, computed from the
+records. LaTeX is written by pandas' Styler (booktabs rules, text escaped, numbers to 4 significant digits),
+CSV by pandas at full precision. Only PATH/tables/ is written; a running study's go to PATH/partial/tables/.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pandas as pd
+
+from bioswim.config import import_target
+from bioswim.errors import ConfigError
+from bioswim.records import write_atomic
+from bioswim.report import format_measured, tolerance_text
+from bioswim.study import StudyOutcome, study_outcome
+
+FORMATS = {"latex": ".tex", "csv": ".csv"}  # --tables choices and their files' suffixes
+UNICODE_LATEX = {  # the symbols bioswim's tables use, for pdfLaTeX (which has no glyph table for them)
+    "≤": r"$\leq$", "≥": r"$\geq$", "±": r"$\pm$", "×": r"$\times$", "−": r"$-$", "≈": r"$\approx$",
+    "°": r"$^\circ$", "—": "---", "–": "--", "µ": r"$\mu$", "μ": r"$\mu$", "Φ": r"$\Phi$", "φ": r"$\phi$",
+    "π": r"$\pi$", "τ": r"$\tau$", "ω": r"$\omega$", "α": r"$\alpha$", "σ": r"$\sigma$", "ψ": r"$\psi$",
+    "“": "``", "”": "''", "’": "'",
+}  # fmt: skip
+CLAIM_COLUMNS = ("claim", "kind", "figure", "paper value", "threshold", "measured (95% interval)", "runs", "verdict")
+TABLES = "tables"  # the folder the tables go to, inside the study folder
+
+
+def claims_frame(claims: list[dict]) -> pd.DataFrame:
+    """One row per claim: id, kind, the paper's value, the threshold, the measured value and interval, verdict."""
+    rows = [
+        (
+            claim["id"],
+            claim["kind"],
+            claim["figure"],
+            format_measured(claim["paper_value"]),
+            claim["threshold"] + tolerance_text(claim),
+            format_measured(claim["measured"]),
+            f"{claim['n_runs_used']} of {claim['n_runs_planned']}",
+            claim["verdict"],
+        )
+        for claim in claims
+    ]
+    return pd.DataFrame(rows, columns=list(CLAIM_COLUMNS))
+
+
+def values_frame(values: list[dict]) -> pd.DataFrame:
+    """One row per value the paper only reports: the paper's beside the measured one."""
+    rows = [
+        {
+            "value": value["id"],
+            "figure": value["figure"],
+            "paper value": format_measured(value["paper_value"]),
+            "measured": format_measured(value["measured"]),
+        }
+        for value in values
+    ]
+    return pd.DataFrame(rows)
+
+
+def study_tables(outcome: StudyOutcome) -> dict[str, tuple[str, pd.DataFrame]]:
+    """The study's tables by file name: (title, table), the claims first, then the values, then the study's own."""
+    spec = outcome.spec
+    tables = {"claims": (f"{spec.name}: claims ({spec.figure})", claims_frame(outcome.claims))}
+    if outcome.values:
+        tables["values"] = (f"{spec.name}: values the paper reports", values_frame(outcome.values))
+    for number, table_spec in enumerate(spec.tables, start=1):
+        table = import_target(table_spec.target)(outcome.summary, **table_spec.kwargs())
+        title = table.attrs.get("title", f"Table {number}")
+        tables[f"table_{number}_{slug(title)}"] = (f"{spec.name}: {title}", table)
+    return tables
+
+
+def slug(title: str) -> str:
+    """A file-name part from a title: lower case words joined by underscores, at most 40 characters."""
+    return re.sub(r"[^a-z0-9]+", "_", title.lower()).strip("_")[:40].rstrip("_") or "table"
+
+
+def latex(title: str, table: pd.DataFrame) -> str:
+    """A table as a LaTeX table environment with booktabs rules, its title as the caption, text and symbols escaped."""
+    numbers = [c for c in table.columns if table[c].dtype.kind == "f"]
+    styler = table.style.hide(axis="index").format(escape="latex").format_index(escape="latex", axis=1)
+    styler = styler.format("{:.4g}", subset=numbers, na_rep="")
+    text = styler.to_latex(caption=title.replace("_", r"\_"), hrules=True, position_float="centering")
+    return "".join(UNICODE_LATEX.get(character, character) for character in text) + "\n"
+
+
+def export_tables(study_dir: Path, table_format: str, out_dir: Path) -> list[Path]:
+    """Write the study's tables in table_format (latex or csv) into out_dir/tables/; return the files written."""
+    if table_format not in FORMATS:
+        raise ConfigError(f"--tables {table_format}: allowed: {', '.join(FORMATS)}")
+    tables = study_tables(study_outcome(study_dir))
+    folder = out_dir / TABLES
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, (title, table) in tables.items():
+        path = folder / f"{name}{FORMATS[table_format]}"
+        text = latex(title, table) if table_format == "latex" else table.to_csv(index=False, lineterminator="\n")
+        write_atomic(path, text)
+        written.append(path)
+    return written

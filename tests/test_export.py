@@ -1,0 +1,79 @@
+"""`bioswim export PATH --tables latex|csv`: the study's claims, values and tables as files for a paper."""
+
+import json
+import shutil
+
+import pandas as pd
+import pytest
+
+from bioswim.cli import main
+from bioswim.export import slug
+from bioswim.lock import study_lock
+
+
+@pytest.fixture(scope="module")
+def finished_study(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("export") / "study"
+    assert main(["run", "study=hexapod_depth", f"hydra.sweep.dir={folder}"]) == 0
+    return folder
+
+
+@pytest.fixture
+def study(finished_study, tmp_path):
+    folder = tmp_path / "study"
+    shutil.copytree(finished_study, folder)
+    return folder
+
+
+def test_csv_tables_hold_every_claim_with_its_verdict_and_the_study_s_own_table(study, capsys):
+    assert main(["export", str(study), "--tables", "csv"]) == 0
+    written = sorted(p.name for p in (study / "tables").iterdir())
+    assert written == ["claims.csv", "table_1_depth_control_measured.csv", "values.csv"]
+    assert capsys.readouterr().out.count("tables/") == 3  # each file named on the console
+    claims = pd.read_csv(study / "tables" / "claims.csv")
+    recorded = json.loads((study / "claims.json").read_text())
+    assert list(claims["claim"]) == [c["id"] for c in recorded]
+    assert list(claims["verdict"]) == [c["verdict"] for c in recorded]
+    assert claims.loc[0, "paper value"] == "±0.02 m"  # the paper's number beside the verdict
+    measured = pd.read_csv(study / "tables" / "table_1_depth_control_measured.csv")
+    summary = pd.read_csv(study / "summary.csv")
+    assert measured["hold_error_m"].tolist() == summary["hold_error_m"].tolist()  # full precision
+
+
+def test_latex_tables_are_booktabs_tables_with_their_text_and_symbols_escaped_for_pdflatex(study):
+    assert main(["export", str(study), "--tables", "latex"]) == 0
+    text = (study / "tables" / "claims.tex").read_text()
+    assert text.isascii()  # ±, ≤, — become $\pm$, $\leq$, ---: pdfLaTeX sets them
+    assert r"\toprule" in text and r"\bottomrule" in text and r"\caption{hexapod\_depth: claims (Fig. 10)}" in text
+    assert r"hold\_within\_2\_cm" in text and r"$\pm$0.02 m" in text
+    table = (study / "tables" / "table_1_depth_control_measured.tex").read_text()
+    assert "0.008167" in table  # numbers to 4 significant digits
+
+
+def test_an_unknown_format_or_a_folder_that_is_no_study_is_bad_input_and_writes_nothing(study, tmp_path, capsys):
+    assert main(["export", str(study), "--tables", "html"]) == 2
+    assert capsys.readouterr().err.strip() == "bioswim: error: --tables html: allowed: latex, csv"
+    assert not (study / "tables").exists()
+    assert main(["export", str(tmp_path / "none"), "--tables", "csv"]) == 2
+    assert not (tmp_path / "none").exists()
+
+
+def test_a_running_study_s_tables_go_apart(study, capsys):
+    with study_lock(study):
+        assert main(["export", str(study), "--tables", "csv"]) == 0
+    assert "is running" in capsys.readouterr().err
+    assert (study / "partial" / "tables" / "claims.csv").is_file() and not (study / "tables").exists()
+
+
+@pytest.mark.parametrize(
+    ("title", "name"),
+    [("Depth control, measured", "depth_control_measured"), ("µ!", "table"), ("A" * 60, "a" * 40)],
+)
+def test_a_table_s_file_name_comes_from_its_title(title, name):
+    assert slug(title) == name
+
+
+def test_a_read_only_folder_gets_no_tables_and_one_line(study, monkeypatch, capsys):
+    monkeypatch.setattr("bioswim.cli.os.access", lambda path, mode: False)
+    assert main(["export", str(study), "--tables", "latex"]) == 2
+    assert capsys.readouterr().err.count("\n") == 1 and not (study / "tables").exists()

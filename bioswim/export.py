@@ -24,7 +24,11 @@ UNICODE_LATEX = {  # the symbols bioswim's tables use, for pdfLaTeX (which has n
     "≤": r"$\leq$", "≥": r"$\geq$", "±": r"$\pm$", "×": r"$\times$", "−": r"$-$", "≈": r"$\approx$",
     "°": r"$^\circ$", "—": "---", "–": "--", "µ": r"$\mu$", "μ": r"$\mu$", "Φ": r"$\Phi$", "φ": r"$\phi$",
     "π": r"$\pi$", "τ": r"$\tau$", "ω": r"$\omega$", "α": r"$\alpha$", "σ": r"$\sigma$", "ψ": r"$\psi$",
-    "“": "``", "”": "''", "’": "'",
+    "∈": r"$\in$", "≠": r"$\neq$", "∞": r"$\infty$", "→": r"$\to$", "·": r"$\cdot$", "²": r"$^2$", "³": r"$^3$",
+    "½": r"$\frac{1}{2}$", "√": r"$\surd$", "∼": r"$\sim$", "Δ": r"$\Delta$", "Ω": r"$\Omega$", "β": r"$\beta$",
+    "γ": r"$\gamma$", "δ": r"$\delta$", "ε": r"$\varepsilon$", "η": r"$\eta$", "θ": r"$\theta$",
+    "κ": r"$\kappa$", "λ": r"$\lambda$", "ν": r"$\nu$", "ρ": r"$\rho$", "ζ": r"$\zeta$", "ξ": r"$\xi$",
+    "“": "``", "”": "''", "‘": "`", "’": "'", "…": r"\ldots{}", "′": "'", "″": "''",
 }  # fmt: skip
 CLAIM_COLUMNS = ("claim", "kind", "figure", "paper value", "threshold", "measured (95% interval)", "runs", "verdict")
 TABLES = "tables"  # the folder the tables go to, inside the study folder

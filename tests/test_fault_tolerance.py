@@ -100,7 +100,7 @@ FULL_DISK_PLACES = {  # where a write meets the full disk: bioswim's records of 
 
 def one_error_line(err: str) -> str:
     """Stderr's one `bioswim: error:` line (asserting it is the only line, and no traceback)."""
-    progress = re.compile(r"bioswim: \d+/\d+ runs done")
+    progress = re.compile(r"bioswim: \d+ of \d+ runs? done")
     lines = [line for line in err.splitlines() if line.strip() and not progress.fullmatch(line)]
     assert "Traceback" not in err and len(lines) == 1 and lines[0].startswith("bioswim: error: "), err[-2000:]
     return lines[0]

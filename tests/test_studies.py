@@ -136,6 +136,9 @@ def test_every_study_runs_at_smoke_scale(study, tmp_path, drawn_figures):
             assert "paper" in (folder / "figures" / figure.file).with_suffix(".svg").read_text()
     report = (folder / "report.md").read_text()
     assert all(c.id in report for c in spec.claims)
+    assert run_cli("export", str(folder), "--tables", "latex") == 0
+    for table in (folder / "tables").iterdir():  # every symbol the study's tables show is set for pdfLaTeX
+        assert table.read_text().isascii(), {c for c in table.read_text() if not c.isascii()}
     for run_dir in (folder / "runs").iterdir():
         assert {"result.json", "metrics.csv", "config.yaml"} <= {p.name for p in run_dir.iterdir()}
 

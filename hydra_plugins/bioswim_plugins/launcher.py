@@ -32,6 +32,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict, read_write
 
 from bioswim.errors import ConfigError, is_full_disk
 from bioswim.sweep.compose import JobComposer
+from bioswim.wording import counted
 
 
 class ContextLauncher(Launcher):
@@ -165,7 +166,7 @@ class Progress:
         """Count finished runs; print when it is time."""
         self.count = min(self.total, self.count + runs)
         if self.every_s and time.monotonic() - self.last >= self.every_s:
-            print(f"bioswim: {self.count}/{self.total} runs done", file=sys.stderr, flush=True)
+            print(f"bioswim: {self.count} of {counted(self.total, 'run')} done", file=sys.stderr, flush=True)
             self.last = time.monotonic()
 
 

@@ -1,5 +1,7 @@
 """Every registered bioswim environment: spec conformance, determinism and the task's reward."""
 
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -109,3 +111,13 @@ def test_fish_speed_vector_env_matches_the_single_env():
         else:  # the step after the episode's end resets every env
             assert not v_trunc.any()
             np.testing.assert_array_equal(v_obs, 0.0)
+
+
+def test_the_readme_s_plain_sb3_example_runs_as_it_stands(tmp_path, monkeypatch, capsys):
+    readme = (Path(__file__).parents[1] / "README.md").read_text()
+    section = readme.split("## Use the envs without bioswim", 1)[1].split("\n## ", 1)[0]
+    example = section.split("Plain Stable-Baselines3", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(tmp_path)  # its model.save writes here
+    exec(compile(example, "README.md", "exec"), {})
+    assert capsys.readouterr().out.startswith("return of the deterministic policy: ")
+    assert (tmp_path / "ppo_fish.zip").is_file()

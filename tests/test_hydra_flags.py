@@ -68,3 +68,6 @@ def test_every_run_keeps_hydra_s_overrides_in_its_hydra_folder(tmp_path):
         overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
         assert "study=fish_speed" in overrides
         assert all(f"{part}" in overrides for part in run.name.split(","))  # the swept keys that name the run
+        assert yaml.safe_load((run / ".hydra" / "config.yaml").read_text()) == yaml.safe_load(
+            (run / "config.yaml").read_text()
+        )  # Hydra's config.yaml: the run's own, resolved

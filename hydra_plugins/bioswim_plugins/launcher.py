@@ -35,6 +35,13 @@ from bioswim.sweep.compose import JobComposer
 from bioswim.wording import counted
 
 
+def link_run_config(hydra_dir: Path, run_config: Path) -> None:
+    """Hydra's .hydra/config.yaml as a relative link to the run's config.yaml (written by the run, resolved)."""
+    link = hydra_dir / "config.yaml"
+    if not os.path.lexists(link):
+        link.symlink_to(os.path.relpath(run_config, hydra_dir))
+
+
 class ContextLauncher(Launcher):
     """A Hydra launcher that keeps what `setup` gives it: the sweep's config, Hydra's context, the task function."""
 
@@ -126,9 +133,11 @@ class LocalLauncher(ContextLauncher):
         ret = JobReturn()
         ret.cfg = composer.compose(overrides)
         if full.hydra.output_subdir is not None:  # the job's overrides, as Hydra's run_job records them; its
-            # config.yaml is bioswim's resolved one beside it, hydra.yaml the study folder's multirun.yaml (writing
-            # both per job, as run_job does, made fish_speed's 312 runs 55% slower)
-            _save_config(full.hydra.overrides.task, "overrides.yaml", Path(output_dir) / str(full.hydra.output_subdir))
+            # config.yaml links to bioswim's resolved one beside it, hydra.yaml is the study folder's multirun.yaml
+            # (writing both per job, as run_job does, made fish_speed's 312 runs 55% slower)
+            hydra_dir = Path(output_dir) / str(full.hydra.output_subdir)
+            _save_config(full.hydra.overrides.task, "overrides.yaml", hydra_dir)
+            link_run_config(hydra_dir, Path(output_dir) / "config.yaml")
         ret.hydra_cfg = full
         ret.overrides = OmegaConf.to_container(full.hydra.overrides.task)
         ret.working_dir = os.getcwd()

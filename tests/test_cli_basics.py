@@ -59,3 +59,15 @@ def test_render_refuses_an_out_under_a_file_or_that_is_a_folder(tmp_path, capsys
         assert main(["render", str(tmp_path), "--out", str(out)]) == 2
         assert "is not a folder to write the file into" in capsys.readouterr().err
     assert (tmp_path / "taken").read_text() == "a file"
+
+
+def test_run_help_lists_every_config_group_with_its_options(capsys):
+    from bioswim.config import CONF_DIR
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["run", "--help"])
+    assert exit_info.value.code == 0
+    help_text = " ".join(capsys.readouterr().out.split())  # wrapped lines joined
+    for group in ("robot", "task", "algo", "evaluate", "profile", "hydra/launcher"):
+        options = ", ".join(sorted(path.stem for path in (CONF_DIR / group).glob("*.yaml")))
+        assert f"{group} {options}" in help_text

@@ -6,6 +6,7 @@ import argparse
 import math
 import os
 import sys
+import textwrap
 from collections.abc import Sequence
 from importlib.metadata import version
 from pathlib import Path
@@ -123,8 +124,10 @@ def run_parser() -> argparse.ArgumentParser:
     """The arguments of `bioswim run`: Hydra overrides, in any order with its flags (Hydra's among them)."""
     run = argparse.ArgumentParser(
         prog="bioswim run",
-        description="Run a study's sweep: bioswim run study=NAME ... (config groups: robot, task, algo, evaluate, "
-        "profile, hydra/launcher; `bioswim list` names the studies)",
+        description="Run a study's sweep: bioswim run study=NAME [GROUP=OPTION] [KEY=VALUE ...] "
+        "(`bioswim list` names the studies)",
+        epilog=config_groups_text(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
         allow_abbrev=False,
     )
     run.add_argument("--config-dir", "-cd", type=Path, help="a folder with your own conf groups and studies/")
@@ -141,6 +144,18 @@ def run_parser() -> argparse.ArgumentParser:
     run.add_argument("--allow-large", action="store_true", help="plan a sweep of more than 100,000 runs")
     run.add_argument("overrides", nargs="*", help="Hydra overrides: study=NAME, key=value, key=a,b,c")
     return run
+
+
+def config_groups_text() -> str:
+    """The config groups and their options (conf/), as `run --help` lists them after its flags."""
+    from bioswim.config import CONF_DIR
+    from bioswim.sweep.plan import GROUPS
+
+    lines = ["config groups (GROUP=OPTION; GROUP=PATH.yaml, or --config-dir, adds one of yours):"]
+    for group in (*GROUPS, "hydra/launcher"):
+        options = ", ".join(sorted(path.stem for path in (CONF_DIR / group).glob("*.yaml")))
+        lines += textwrap.wrap(options, width=100, initial_indent=f"  {group:<16}", subsequent_indent=" " * 18)
+    return "\n".join(lines)
 
 
 def hydra_flags(args: argparse.Namespace) -> list[str]:

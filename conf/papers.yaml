@@ -1,4 +1,5 @@
 # The four papers bioswim reproduces, by the file name that studies cite (`paper:`; ../shared/seeds/ has the texts).
+# Their texts there give no authors, venue or year (checked: only the references carry years), so none is recorded.
 000_6307eec33eeb28bd.txt:
   short: beaver pitch  # how `bioswim list` names it
   title: Deep reinforcement learning-based pitch attitude control of a beaver-like underwater robot

@@ -53,3 +53,14 @@ def test_render_says_when_the_control_step_caps_the_frame_rate(tmp_path, capsys)
     assert main(["render", str(run), "--out", str(tmp_path / "beaver.gif"), "--fps", "25"]) == 0
     said = capsys.readouterr().out
     assert "frames at 4 fps" in said and "0.25-s control step" in said and "--fps 25 cannot be met" in said
+
+
+def test_the_camera_frames_the_robot_not_the_terrain_it_stands_on():
+    from bioswim.entries import make_robot
+    from bioswim.tasks.views import camera_distance
+
+    hexapod = make_robot("hexapod")  # on a 20 m field: the model's extent is the field's
+    distance = camera_distance(hexapod.model, hexapod.data)
+    assert hexapod.model.stat.extent > 10.0 and 0.5 < distance < 2.5  # a few of its ≈ 0.4 m radii away
+    ubot = make_robot("ubot_rect")  # a model that is all robot: 0.9 of its extent, as before
+    assert camera_distance(ubot.model, ubot.data) == 0.9 * ubot.model.stat.extent

@@ -25,6 +25,21 @@ def robot_view(robot, height: int, width: int) -> tuple[Callable[[], np.ndarray]
     return (lambda: drawing.draw(robot.position(), robot.fin_angle())), (lambda: None)
 
 
+ROBOT_VIEW_SPAN = 4.0  # chosen: the camera stands 4 robot radii off, so the robot fills a good part of the frame
+
+
+def camera_distance(model, data) -> float:
+    """How far the tracking camera stands: 0.9 of the model's extent, at most ROBOT_VIEW_SPAN robot radii.
+
+    The robot's radius is the farthest reach of its geoms (those not on the world body) from its root body;
+    a 20 m terrain would otherwise put the camera 18 m away from a 0.4 m hexapod. It reads the positions the
+    last step or reset computed, and changes nothing in the simulation.
+    """
+    geoms = np.flatnonzero(model.geom_bodyid != 0)
+    reach = np.linalg.norm(data.geom_xpos[geoms] - data.xpos[1], axis=1) + model.geom_rbound[geoms]
+    return float(min(0.9 * model.stat.extent, ROBOT_VIEW_SPAN * reach.max()))
+
+
 def mujoco_view(robot, height: int, width: int) -> tuple[Callable[[], np.ndarray], Callable[[], None]]:
     """Draw the robot's MuJoCo state from a camera tracking its root body; and free the renderer."""
     import mujoco
@@ -34,7 +49,7 @@ def mujoco_view(robot, height: int, width: int) -> tuple[Callable[[], np.ndarray
     camera = mujoco.MjvCamera()
     camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
     camera.trackbodyid = 1
-    camera.distance = 0.9 * model.stat.extent
+    camera.distance = camera_distance(model, data)
     camera.elevation = -50.0
     camera.azimuth = 120.0
     options = mujoco.MjvOption()

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from bioswim.config import import_target
 from bioswim.errors import ConfigError
 from bioswim.records import write_atomic
 from bioswim.report import format_measured, tolerance_text
+from bioswim.report import study_tables as report_tables
 from bioswim.study import StudyOutcome, study_outcome
 
 FORMATS = {"latex": ".tex", "csv": ".csv"}  # --tables choices and their files' suffixes
@@ -72,10 +72,9 @@ def study_tables(outcome: StudyOutcome) -> dict[str, tuple[str, pd.DataFrame]]:
     tables = {"claims": (f"{spec.name}: claims ({spec.figure})", claims_frame(outcome.claims))}
     if outcome.values:
         tables["values"] = (f"{spec.name}: values the paper reports", values_frame(outcome.values))
-    for number, table_spec in enumerate(spec.tables, start=1):
-        table = import_target(table_spec.target)(outcome.summary, **table_spec.kwargs())
-        title = table.attrs.get("title", f"Table {number}")
-        tables[f"table_{number}_{slug(title)}"] = (f"{spec.name}: {title}", table)
+    for number, (title, table) in enumerate(report_tables(spec, outcome.summary), start=1):
+        if isinstance(table, pd.DataFrame):  # a table no finished run could fill is left out (report.md says why)
+            tables[f"table_{number}_{slug(title)}"] = (f"{spec.name}: {title}", table)
     return tables
 
 

@@ -33,9 +33,8 @@ def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None =
         lines += ["", "## Values the paper reports (no claim)", "", *values_table(outcome.values)]
     lines += ["", *deviations_section(outcome.deviations)]
     lines += commits_section(outcome.commits)
-    for table_spec in spec.tables:
-        table = import_target(table_spec.target)(outcome.summary, **table_spec.kwargs())
-        lines += ["", f"## {table.attrs.get('title', 'Table')}", "", markdown_table(table)]
+    for title, table in study_tables(spec, outcome.summary):
+        lines += ["", f"## {title}", "", markdown_table(table) if isinstance(table, pd.DataFrame) else table]
     for figure in spec.figures:
         lines += ["", f"## {figure.title}", "", f"![{figure.title}]({FIGURES}/{figure.file})", "", figure.caption]
     failed = outcome.summary[outcome.summary["status"] != "ok"]
@@ -47,6 +46,20 @@ def render_report(plan: dict[str, Any], outcome, record: dict[str, Any] | None =
             f"| {key} | {' '.join(value) if isinstance(value, list) else value} |" for key, value in record.items()
         ]
     return "\n".join(lines) + "\n"
+
+
+def study_tables(spec, summary: pd.DataFrame) -> list[tuple[str, pd.DataFrame | str]]:
+    """Each table the study file names, by its title: the table, or why it could not be computed."""
+    tables: list[tuple[str, pd.DataFrame | str]] = []
+    for number, table_spec in enumerate(spec.tables, start=1):
+        try:
+            table = import_target(table_spec.target)(summary, **table_spec.kwargs())
+        except KeyError as missing:  # a column no finished run wrote (every run failed, say)
+            title = table_spec.kwargs().get("title") or f"Table {number}"
+            tables.append((title, f"Not computed: no finished run has {missing}."))
+            continue
+        tables.append((table.attrs.get("title", f"Table {number}"), table))
+    return tables
 
 
 def tally(claims: list[dict[str, Any]], kind: str) -> str:

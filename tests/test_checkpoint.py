@@ -168,3 +168,18 @@ def test_drqv2_with_its_n_step_buffer_restores_weights_buffer_and_counters(tmp_p
         np.testing.assert_array_equal(buffer_arrays(fresh.replay_buffer)[name], array)
     fresh.learn(20, reset_num_timesteps=False)  # and it goes on learning
     assert fresh.num_timesteps == 80
+
+
+@pytest.mark.parametrize(("observations", "rewards"), [(False, True), (True, False)])
+def test_a_normalizer_of_rewards_or_observations_alone_is_saved_and_restored(tmp_path, observations, rewards):
+    folder = run_folder(tmp_path, "run")
+    learner = droq(normalize_observations=observations, normalize_rewards=rewards)
+    model = learner.build(fish_task(), seed=0)
+    model.learn(60)
+    Checkpoint(folder).save(model, {})  # VecNormalize keeps no obs_rms when it does not normalize observations
+    fresh = learner.build(fish_task(), seed=1)
+    Checkpoint(folder).restore(fresh)
+    kept = "obs_rms" if observations else "ret_rms"
+    saved, restored = getattr(model.get_vec_normalize_env(), kept), getattr(fresh.get_vec_normalize_env(), kept)
+    np.testing.assert_array_equal(restored.mean, saved.mean)
+    assert restored.count == saved.count

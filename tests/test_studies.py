@@ -372,3 +372,16 @@ def test_command_txt_reruns_the_run_alone_beside_the_study(tmp_path):
 def test_records_are_readable_by_others(tmp_path):
     assert run_cli("run", "study=fish_speed", "profile=smoke", f"hydra.sweep.dir={tmp_path}") == 0
     assert (tmp_path / "summary.csv").stat().st_mode & 0o044 == 0o044
+
+
+def test_a_study_whose_every_run_failed_reports_them_and_says_why_its_table_is_empty(tmp_path, monkeypatch, capsys):
+    def fail(*args, **kwargs):
+        raise RuntimeError("the gait fell over")
+
+    monkeypatch.setattr("bioswim.algos.scripted_walk.TripodWalk.execute", fail)
+    folder = tmp_path / "tripod"
+    assert run_cli("run", "study=hexapod_tripod", "profile=smoke", f"hydra.sweep.dir={folder}") == 1
+    assert "Traceback" not in capsys.readouterr().err
+    report = (folder / "report.md").read_text()
+    assert "Not computed: no finished run has 'eval_roughness_h'." in report
+    assert "the gait fell over" in report  # each failed run's error, in the report's list of runs

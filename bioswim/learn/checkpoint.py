@@ -22,6 +22,7 @@ import numpy as np
 FOLDER = "checkpoint"  # under the run folder
 MANIFEST = "manifest.json"
 CONFIG = "config.yaml"  # the run's config the checkpoint is of (a copy)
+RUNNING_STATS = ("obs_rms", "ret_rms")  # VecNormalize's running means and variances (obs_rms only with norm_obs)
 
 
 def write_bytes_atomic(path: Path, data: bytes) -> None:
@@ -79,8 +80,8 @@ class Checkpoint:
         state = {"records": records, "counters": counters_of(model), "random": random_state(model)}
         state["torch_variables"] = {name: getattr(model, name).detach().clone() for name in torch_variables(model)}
         normalizer = model.get_vec_normalize_env()
-        if normalizer is not None:
-            state["normalizer"] = {"obs_rms": normalizer.obs_rms, "ret_rms": normalizer.ret_rms}
+        if normalizer is not None:  # the statistics it keeps: obs_rms only where it normalizes observations
+            state["normalizer"] = {name: value for name, value in vars(normalizer).items() if name in RUNNING_STATS}
         write_bytes_atomic(self.folder / f"state-{number}.pkl", pickle.dumps(state))
         config = self.run_dir / CONFIG  # the runner's; a learner used on its own may have none
         if config.is_file():
@@ -138,8 +139,8 @@ class Checkpoint:
         for name, value in state["torch_variables"].items():
             getattr(model, name).data.copy_(value)
         normalizer = model.get_vec_normalize_env()
-        if normalizer is not None and "normalizer" in state:
-            normalizer.obs_rms, normalizer.ret_rms = state["normalizer"]["obs_rms"], state["normalizer"]["ret_rms"]
+        for name, value in state.get("normalizer", {}).items() if normalizer is not None else ():
+            setattr(normalizer, name, value)
         buffer = getattr(model, "replay_buffer", None)
         if buffer is not None:
             for chunk in self.manifest["buffer_chunks"]:

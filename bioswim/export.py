@@ -15,8 +15,7 @@ import pandas as pd
 
 from bioswim.errors import ConfigError
 from bioswim.records import write_atomic
-from bioswim.report import format_measured, tolerance_text
-from bioswim.report import study_tables as report_tables
+from bioswim.report import format_measured, study_tables, tolerance_text
 from bioswim.study import StudyOutcome, study_outcome
 
 FORMATS = {"latex": ".tex", "csv": ".csv"}  # --tables choices and their files' suffixes
@@ -66,13 +65,13 @@ def values_frame(values: list[dict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def study_tables(outcome: StudyOutcome) -> dict[str, tuple[str, pd.DataFrame]]:
+def export_frames(outcome: StudyOutcome) -> dict[str, tuple[str, pd.DataFrame]]:
     """The study's tables by file name: (title, table), the claims first, then the values, then the study's own."""
     spec = outcome.spec
     tables = {"claims": (f"{spec.name}: claims ({spec.figure})", claims_frame(outcome.claims))}
     if outcome.values:
         tables["values"] = (f"{spec.name}: values the paper reports", values_frame(outcome.values))
-    for number, (title, table) in enumerate(report_tables(spec, outcome.summary), start=1):
+    for number, (title, table) in enumerate(study_tables(spec, outcome.summary), start=1):
         if isinstance(table, pd.DataFrame):  # a table no finished run could fill is left out (report.md says why)
             tables[f"table_{number}_{slug(title)}"] = (f"{spec.name}: {title}", table)
     return tables
@@ -96,7 +95,7 @@ def export_tables(study_dir: Path, table_format: str, out_dir: Path) -> list[Pat
     """Write the study's tables in table_format (latex or csv) into out_dir/tables/; return the files written."""
     if table_format not in FORMATS:
         raise ConfigError(f"--tables {table_format}: allowed: {', '.join(FORMATS)}")
-    tables = study_tables(study_outcome(study_dir))
+    tables = export_frames(study_outcome(study_dir))
     folder = out_dir / TABLES
     folder.mkdir(parents=True, exist_ok=True)
     written = []

@@ -50,8 +50,8 @@ def iqm(values: np.ndarray, axis: int = -1) -> np.ndarray:
     return stats.trim_mean(values, 0.25, axis=axis)
 
 
-def bootstrap_interval(samples: tuple[np.ndarray, ...], statistic, axis: int = -1) -> tuple[float, float]:
-    """The percentile 95% interval of statistic(*samples, axis=...) over runs, each sample resampled on its own.
+def bootstrap_interval(samples: tuple[np.ndarray, ...], statistic) -> tuple[float, float]:
+    """The percentile 95% interval of statistic(*samples, axis=-1) over runs (each sample's last axis), resampled apart.
 
     `scipy.stats.bootstrap` draws the RESAMPLES resamples (seeded, so reports are reproducible); the interval's
     ends are quantiles of its bootstrap distribution read by the inverted CDF (values it holds), so that an
@@ -68,7 +68,7 @@ def bootstrap_interval(samples: tuple[np.ndarray, ...], statistic, axis: int = -
             method="percentile",
             paired=False,
             vectorized=True,
-            axis=axis,
+            axis=-1,
             rng=np.random.default_rng(0),
         )
     tail = 100.0 * (1.0 - CONFIDENCE) / 2.0

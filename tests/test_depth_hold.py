@@ -82,3 +82,13 @@ def test_a_random_policy_episode_is_recorded_with_the_profile_s_columns():
     assert set(series) == {"t", "z", "z_d", "w", "tau_z"} and len(series["t"]) == 40
     assert np.all(np.abs(series["tau_z"]) <= task.heave_limit_n)
     assert "episode_return" in metrics
+
+
+def test_a_series_that_never_dives_has_no_descent_speed_rather_than_a_nan():
+    profile = DepthProfile(0.1, 0.5, 0.1, dive_at_s=5.0, surface_at_s=35.0)
+    t = np.arange(0.0, 55.0, 0.05)
+    metrics = profile.metrics(t, np.zeros_like(t))  # it floated at the surface throughout
+    assert metrics["descent_speed_m_s"] is None  # undefined; a NaN would mark the run diverged
+    assert metrics["hold_error_m"] == pytest.approx(0.5)
+    short = profile.metrics(t[t < 10.0], np.full((t < 10.0).sum(), 0.1))  # an episode over before the hold
+    assert short["hold_error_m"] is None and short["min_depth_after_surfacing_m"] is None

@@ -8,7 +8,6 @@ Fig. 10 judges. A PID flies it (`bioswim.algos.missions.DepthMission`); a learne
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -36,12 +35,14 @@ class DepthProfile:
             return self.start_depth_m
         return self.dive_depth_m if t < self.surface_at_s else self.surface_depth_m
 
-    def metrics(self, t: np.ndarray, z: np.ndarray) -> dict[str, float]:
+    def metrics(self, t: np.ndarray, z: np.ndarray) -> dict[str, float | None]:
         """Hold error, descent speed, dive overshoot and surfacing figures of a depth series z(t).
 
         hold_error_m: the largest |z − z_d| over the second half of the hold (steady state); descent speed: the
         mean speed between 10 % and 90 % of the dive step; dive_overshoot_m: the largest z − dive depth;
         min_depth_after_surfacing_m: the shallowest z after the surfacing command (0 means it hit the surface).
+        A figure the series cannot give (no dive to speak of, an episode that ends before the hold) is None:
+        undefined, where NaN would mark the run as diverged.
         """
         hold = (t >= 0.5 * (self.dive_at_s + self.surface_at_s)) & (t < self.surface_at_s)
         diving = (t >= self.dive_at_s) & (t < self.surface_at_s)
@@ -50,15 +51,17 @@ class DepthProfile:
         low, high = self.start_depth_m + 0.1 * span, self.start_depth_m + 0.9 * span
         t_diving, z_diving = t[diving], z[diving]
         reached = bool((z_diving >= low).any() and (z_diving >= high).any())
-        t_low = float(t_diving[np.argmax(z_diving >= low)]) if reached else math.nan
-        t_high = float(t_diving[np.argmax(z_diving >= high)]) if reached else math.nan
+        descent = None
+        if reached:  # undefined (None, no number) when the dive never passes 90% of its step
+            t_low, t_high = float(t_diving[np.argmax(z_diving >= low)]), float(t_diving[np.argmax(z_diving >= high)])
+            descent = (high - low) / (t_high - t_low)
         return {
-            "hold_error_m": float(np.max(np.abs(z[hold] - self.dive_depth_m))) if hold.any() else math.nan,
-            "hold_mean_error_m": float(np.mean(z[hold] - self.dive_depth_m)) if hold.any() else math.nan,
-            "descent_speed_m_s": (high - low) / (t_high - t_low) if reached else math.nan,
-            "dive_overshoot_m": float(np.max(z_diving) - self.dive_depth_m) if diving.any() else math.nan,
-            "min_depth_after_surfacing_m": float(np.min(z[rising])) if rising.any() else math.nan,
-            "surfacing_overshoot_m": float(self.surface_depth_m - np.min(z[rising])) if rising.any() else math.nan,
+            "hold_error_m": float(np.max(np.abs(z[hold] - self.dive_depth_m))) if hold.any() else None,
+            "hold_mean_error_m": float(np.mean(z[hold] - self.dive_depth_m)) if hold.any() else None,
+            "descent_speed_m_s": descent,
+            "dive_overshoot_m": float(np.max(z_diving) - self.dive_depth_m) if diving.any() else None,
+            "min_depth_after_surfacing_m": float(np.min(z[rising])) if rising.any() else None,
+            "surfacing_overshoot_m": float(self.surface_depth_m - np.min(z[rising])) if rising.any() else None,
         }
 
 

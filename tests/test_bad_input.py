@@ -148,6 +148,8 @@ OVERRIDE_CASES = {
         ["Terrains does not fit robot", "FishODE", "terrain_roughness_h"],
     ),
     "unknown_reference": (["study=fish_ppo", "evaluate=nope"], ["unknown evaluate 'nope'", "square_waves"]),
+    "override_without_a_key": (["study=fish_speed", "=1.5"], ["=1.5", "an override names a key"]),
+    "appended_override_without_a_key": (["study=fish_speed", "+=1.5"], ["+=1.5", "an override names a key"]),
 }
 
 

@@ -17,7 +17,7 @@ from typing import Any
 
 import pytest
 import yaml
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
 
 from bioswim.cli import main
@@ -31,7 +31,7 @@ KEYS = [
     "seed", "profile", "robot", "task", "algo", "evaluate", "robot.mass_kg", "robot.drag_coefficient",
     "robot.integrator", "robot.fin_natural_frequency_rad_s", "task.episode_s", "task.amplitude_deg",
     "algo.frequency_hz", "algo.waveform", "algo.phase_deg", "algo.yaw_gains", "algo.speed_m_s",
-    "hydra.launcher.n_jobs", "hydra.sweep.subdir", "hydra.job.chdir", "robot.nope", "nope",
+    "hydra.launcher.n_jobs", "hydra.sweep.subdir", "hydra.job.chdir", "robot.nope", "nope", "",
 ]  # fmt: skip
 numbers = st.sampled_from(["0", "-1", "1e308", "-1e308", "1e-320", "nan", "inf", "-inf", "0x10", "1_000", "2.5"])
 words = st.sampled_from(["null", "true", "abc", "''", '""', "square", "exact", "[]", "{}", "[1,2]", "{a: 1}"])
@@ -142,6 +142,7 @@ edits = st.lists(st.tuples(study_paths, yaml_values, st.booleans()), min_size=1,
 
 @FAST
 @given(edits)
+@example([(["overrides"], {"": "\x85"}, False)])  # found: an empty key's Hydra error, re-raised while explained
 def test_drawn_study_files_end_as_promised(drawn: list[tuple[list, Any, bool]]) -> None:
     run_study_file(drawn)
 

@@ -12,9 +12,10 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
+from bioswim.config import STUDIES_DIR
 from bioswim.errors import ConfigError
 from bioswim.sweep.hydra_private import BasicSweeper
-from bioswim.sweep.study_spec import StudySpec, load_study
+from bioswim.sweep.study_spec import CONFIG_KEY, StudySpec, load_study
 from bioswim.sweep.sweep_size import value_key
 
 SETTINGS = settings(max_examples=50, deadline=None)
@@ -37,8 +38,8 @@ REQUIRED = {
 HYDRA_WORDS = [w for word in ("true", "false", "null", "inf", "nan") for w in (word, word.upper(), word.title())]
 strings = st.text() | st.sampled_from(HYDRA_WORDS) | st.from_regex(r"[A-Za-z_][\w\-/.\\:]{0,8}", fullmatch=True)
 scalars = strings | st.integers() | st.floats(allow_nan=False) | st.booleans()
-# `seed` is swept by the study's `seeds`, not by its sweep
-sweep_names = st.text(min_size=1).filter(lambda key: key != "seed")
+# config keys (dotted names, a group); `seed` is swept by the study's `seeds`, not by its sweep
+sweep_names = st.from_regex(CONFIG_KEY, fullmatch=True).filter(lambda key: key != "seed")
 sweeps = st.dictionaries(sweep_names, st.lists(scalars, min_size=1, max_size=5, unique_by=value_key), max_size=5)
 seed_lists = st.lists(st.integers(min_value=0, max_value=10_000), min_size=1, max_size=5)
 
@@ -62,7 +63,7 @@ def test_any_non_empty_sweep_validates_and_lists_every_key_and_seed(
 
 
 @SETTINGS
-@given(sweeps, st.text(min_size=1))
+@given(sweeps, sweep_names)
 def test_an_empty_sweep_list_is_rejected(sweep: dict[str, list[Any]], empty_key: str) -> None:
     with pytest.raises(ValidationError, match="has no values"):
         StudySpec.model_validate({**REQUIRED, "sweep": {**sweep, empty_key: []}})
@@ -155,3 +156,13 @@ def test_sweep_values_reach_hydra_unchanged(values: list[Any]) -> None:
     jobs = BasicSweeper.split_arguments(_PARSER.parse_overrides([line]), None)[0]
     parsed = [_PARSER.parse_overrides(job)[0].value() for job in jobs]
     assert same_values(parsed, values), (line, parsed)
+
+
+@pytest.mark.parametrize("key", ["", "algo..total_steps", "task.amplitude deg", "1robot", "\x85"])
+def test_a_study_key_that_is_no_config_key_is_refused_naming_it(tmp_path, key):
+    study = yaml.safe_load((STUDIES_DIR / "fish_speed.yaml").read_text())
+    study["overrides"] = {key: 1}
+    path = tmp_path / "mutant.yaml"
+    path.write_text(yaml.safe_dump(study))
+    with pytest.raises(ConfigError, match="is not a config key"):
+        load_study(path)

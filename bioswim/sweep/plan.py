@@ -158,9 +158,11 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
 
 
 def check_group_choices(user: list[Override]) -> None:
-    """A config group (robot, task, algo, evaluate, profile) is chosen by name, and never deleted."""
+    """Every override names a key, and a config group (robot, task, algo, ...) is chosen by name, never deleted."""
     for override in user:
         group = override.key_or_group
+        if not group:  # `=x`, `+=x`: Hydra would assert, not explain
+            raise ConfigError(f"{override.input_line}: an override names a key: KEY=VALUE (algo.frequency_hz=1.5)")
         if group not in GROUPS or override.package:
             continue
         if override.is_delete():
@@ -313,7 +315,10 @@ def _composition_message(exc: Exception, job: list[str], composer: JobComposer) 
 def _keys_at(composer: JobComposer, job: list[str], parent: str) -> str:
     """The keys of the node at parent in the job's config composed without value overrides."""
     groups = [line for line in job if composer.is_group_override(parse_override(line))]
-    node = OmegaConf.select(composer.compose(groups), parent) if parent else composer.compose(groups)
+    try:
+        node = OmegaConf.select(composer.compose(groups), parent) if parent else composer.compose(groups)
+    except (ConfigCompositionException, OmegaConfBaseException, HydraException):  # the groups themselves fail
+        return "none (its config groups do not compose)"
     if node is None or not OmegaConf.is_dict(node):
         return "none"
     return ", ".join(str(k) for k in node if k != "_target_")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from bioswim.analysis.statistics import OPERATORS
 from bioswim.config import STUDIES_DIR
@@ -17,6 +17,17 @@ from bioswim.sweep.sweep_size import repeated
 Scalar = str | int | float | bool
 SMOKE = "smoke"
 SMOKE_CAVEAT = "checks that the pipeline runs; verdicts are not a reproduction"
+CONFIG_KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_]*([./][A-Za-z_][A-Za-z0-9_]*)*")  # algo.total_steps, hydra/launcher
+
+
+def config_key(key: str) -> str:
+    """A key a study sweeps or sets: dotted names (algo.total_steps) or a config group (robot)."""
+    if not CONFIG_KEY.fullmatch(key):
+        raise ValueError(f"{key!r} is not a config key: give dotted names (algo.total_steps) or a group (robot)")
+    return key
+
+
+ConfigKey = Annotated[str, AfterValidator(config_key)]
 HYDRA_WORDS = {"true", "false", "null", "inf", "nan", "+inf", "-inf"}  # words Hydra reads as other types
 
 
@@ -107,8 +118,8 @@ def check_sweep(sweep: dict[str, list[Scalar]]) -> dict[str, list[Scalar]]:
 class Profile(Strict):
     """What a profile changes: sweep keys it replaces, fixed overrides it adds, the seeds it runs."""
 
-    sweep: dict[str, list[Scalar]] = {}
-    overrides: dict[str, Scalar | list[Scalar]] = {}
+    sweep: dict[ConfigKey, list[Scalar]] = {}
+    overrides: dict[ConfigKey, Scalar | list[Scalar]] = {}
     seeds: list[int] | None = None
     description: str = ""
 
@@ -130,8 +141,8 @@ class StudySpec(Strict):
     algo: str
     evaluate: str = "none"  # what a finished run is measured against (conf/evaluate/)
     runtime: str | None = None  # how long the full profile takes on the README's reference machine
-    overrides: dict[str, Scalar | list[Scalar]] = {}
-    sweep: dict[str, list[Scalar]] = {}
+    overrides: dict[ConfigKey, Scalar | list[Scalar]] = {}
+    sweep: dict[ConfigKey, list[Scalar]] = {}
     seeds: list[int] = [0]
     # a run that sweeps a batch of its own (open-loop rollouts) writes one row per point to this table, and
     # the summary gets those rows (with the run's swept keys) instead of one row per run

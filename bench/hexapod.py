@@ -25,11 +25,8 @@ LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=p
     "SB3's defaults (algo=ppo)": ("ppo", {}),
     "+ 16 envs": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256}}),
     "+ minibatch 512": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256, "batch_size": 512}}),
-    "+ 2 env threads": (
-        "ppo_hexapod",
-        {"normalize_observations": False, "normalize_rewards": False, "policy_kwargs": None},
-    ),
-    "+ normalization, log_std_init −1 (algo=ppo_hexapod)": ("ppo_hexapod", {}),
+    "+ 2 env threads": ("ppo_hexapod", {"normalize_rewards": False}),
+    "+ reward normalization (algo=ppo_hexapod)": ("ppo_hexapod", {}),
 }
 
 

@@ -1,8 +1,8 @@
 # PPO (Stable-Baselines3, as it is) for the hexapod's 18-joint gait (seed 002, Table 1): many envs stepped together
-# in threads, observations and rewards normalized, fewer and larger minibatches, a narrower first exploration.
-# rl-baselines3-zoo's tuned PPO for AntBulletEnv-v0 (hyperparams/ppo.yml, `&pybullet-defaults`) gives normalize,
-# n_envs, gae_lambda and log_std_init; minibatch and epochs are bioswim's, for speed (bench/hexapod.py measures
-# the levers against SB3's defaults).
+# in threads, rewards normalized, fewer and larger minibatches. rl-baselines3-zoo's tuned PPO for AntBulletEnv-v0
+# (hyperparams/ppo.yml, `&pybullet-defaults`) gives n_envs and gae_lambda; minibatch and epochs are bioswim's, for
+# speed (bench/hexapod.py measures the levers against SB3's defaults). The zoo's observation normalization and
+# narrow first exploration are not taken: a policy trained on one terrain must walk the others (Table 1).
 defaults:
   - ppo
   - _self_
@@ -10,10 +10,10 @@ defaults:
 total_steps: 200000  # env-step budget; the study sets its own
 n_envs: 16  # envs collecting each rollout (zoo: 16)
 env_threads: 2  # threads stepping them, one per core of a 2-core machine; chosen
-normalize_observations: true  # VecNormalize on observations (zoo: normalize: true)
+normalize_observations: false  # chosen, not the zoo's true: statistics fitted on one terrain misread another's
 normalize_rewards: true  # VecNormalize on rewards (zoo: normalize: true)
 policy_kwargs:
-  log_std_init: -1.0  # the actions' first standard deviation e^−1 ≈ 0.37 of their range (zoo: −1), not SB3's 1
+  log_std_init: 0.0  # the actions' first standard deviation e^0 = 1 of their range: SB3's default (zoo: −1)
 hyperparameters:
   learning_rate: 3.0e-4  # Adam step size (SB3's default; the zoo's 3e-5 goes with its 128-sample minibatches)
   n_steps: 256  # env steps per env before each update: 4,096 a rollout; chosen (zoo: 512)

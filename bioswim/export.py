@@ -15,7 +15,7 @@ import pandas as pd
 
 from bioswim.errors import ConfigError
 from bioswim.records import write_atomic
-from bioswim.report import format_measured, study_tables, tolerance_text
+from bioswim.report import claim_cells, format_measured, study_tables
 from bioswim.study import StudyOutcome, study_outcome
 
 FORMATS = {"latex": ".tex", "csv": ".csv"}  # --tables choices and their files' suffixes
@@ -35,19 +35,11 @@ TABLES = "tables"  # the folder the tables go to, inside the study folder
 
 def claims_frame(claims: list[dict]) -> pd.DataFrame:
     """One row per claim: id, kind, the paper's value, the threshold, the measured value and interval, verdict."""
-    rows = [
-        (
-            claim["id"],
-            claim["kind"],
-            claim["figure"],
-            format_measured(claim["paper_value"]),
-            claim["threshold"] + tolerance_text(claim),
-            format_measured(claim["measured"]),
-            f"{claim['n_runs_used']} of {claim['n_runs_planned']}",
-            claim["verdict"],
-        )
-        for claim in claims
-    ]
+    rows = []
+    for claim in claims:
+        cells = claim_cells(claim)
+        shown = (cells["paper value"], cells["threshold"], cells["measured"], cells["runs"])
+        rows.append((claim["id"], claim["kind"], claim["figure"], *shown, claim["verdict"]))
     return pd.DataFrame(rows, columns=list(CLAIM_COLUMNS))
 
 

@@ -85,15 +85,22 @@ def claims_table(claims: list[dict[str, Any]], figure_links: dict[str, str] | No
     rows = [head, rule]
     for claim in claims:
         paper = f"“{claim['paper']}” ({claim['figure']})" if claim["paper"] else claim["figure"]
-        threshold = claim["threshold"] + tolerance_text(claim)
-        used = f"{claim['n_runs_used']} of {claim['n_runs_planned']} runs"
-        measured = f"{format_measured(claim['measured'])}; {used}"
-        row = (
-            f"| {claim['id']}: {cell(claim['text'])} | {cell(paper)} | {cell(format_measured(claim['paper_value']))} | "
-        )
-        row += f"{cell(threshold)} | {cell(measured)} | **{claim['verdict']}** |"
+        cells = claim_cells(claim)
+        measured = f"{cells['measured']}; {cells['runs']} runs"
+        row = f"| {claim['id']}: {cell(claim['text'])} | {cell(paper)} | {cell(cells['paper value'])} | "
+        row += f"{cell(cells['threshold'])} | {cell(measured)} | **{claim['verdict']}** |"
         rows.append(row + (f" {links.get(claim['id'], '')} |" if links else ""))
     return rows
+
+
+def claim_cells(claim: dict[str, Any]) -> dict[str, str]:
+    """How a claim reads in every table (report.md, REPRODUCTION.md, export): paper value, threshold, measured, runs."""
+    return {
+        "paper value": format_measured(claim["paper_value"]),
+        "threshold": claim["threshold"] + tolerance_text(claim),
+        "measured": format_measured(claim["measured"]),
+        "runs": f"{claim['n_runs_used']} of {claim['n_runs_planned']}",
+    }
 
 
 def tolerance_text(claim: dict[str, Any]) -> str:

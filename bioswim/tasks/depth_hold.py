@@ -119,10 +119,15 @@ class DepthHold(gym.Env):
         observation = self.observation()
         return observation, -abs(float(observation[0])), False, self._count >= self.episode_steps, {}
 
+    def state(self) -> tuple[float, float, float, float]:
+        """Now: time t (s), depth z and commanded depth z_d (m), heave speed w (m/s)."""
+        t = self.robot.time_s()
+        return t, self.robot.depth(), self.profile.commanded(t), float(self.robot.body_velocity()[2])
+
     def observation(self) -> np.ndarray:
         """[z_d − z, w, z, z_d] now."""
-        z, z_d = self.robot.depth(), self.profile.commanded(self.robot.time_s())
-        return np.array([z_d - z, self.robot.body_velocity()[2], z, z_d], dtype=np.float32)
+        _, z, z_d, w = self.state()
+        return np.array([z_d - z, w, z, z_d], dtype=np.float32)
 
     def episode_record(self):
         """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""

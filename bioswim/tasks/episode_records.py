@@ -128,18 +128,13 @@ class DepthRecord:
     def __init__(self, task) -> None:
         self.task = task
         self.rows: list[list[float]] = []
-        self._state = self._now()
-
-    def _now(self) -> list[float]:
-        robot = self.task.robot
-        t = robot.time_s()
-        return [t, robot.depth(), self.task.profile.commanded(t), float(robot.body_velocity()[2])]
+        self._state = task.state()
 
     def add(self, action, reward: float, info: dict) -> None:
         """Record the step just taken: its start state, the force it held; then the state it ended in."""
         del reward, info
         self.rows.append([*self._state, float(self.task.robot.applied_thrust()[2])])
-        self._state = self._now()
+        self._state = self.task.state()
 
     def result(self) -> tuple[dict[str, float], dict[str, np.ndarray]]:
         """The episode's depth metrics and its series (DEPTH_SERIES), one row per control step."""

@@ -8,6 +8,8 @@ A value of a robot, task or algo entry carries its tag in its YAML comment, afte
 
 The tags are `changed from the paper` (the paper gives another value), `fitted` (fitted to the paper's
 observations) and `chosen` (the paper gives none); the comment, with the words after the tag, is the reason.
+A study (or its command line) may set a tagged key otherwise: the register then shows what the study's runs
+used, tagged `set for this study`, with the config's value and reason beside it (`as_run`).
 """
 
 from __future__ import annotations
@@ -15,11 +17,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
+
+import yaml
 
 from bioswim.config import CONF_DIR
 from bioswim.files import read_text, read_yaml
 
 TAGS = ("changed from the paper", "fitted", "chosen")  # in the order the report lists them
+SET_FOR_STUDY = "set for this study"  # a tagged key the study's runs set to other values (listed last)
 # what every robot and task value's comment names as its source: these tags, the paper, or physics
 SOURCE_PATTERN = re.compile(r"\b(paper|chosen|fitted|physics)\b")
 TAG_PATTERN = re.compile(r"(?:^|[;(]\s*)(changed from the paper|fitted|chosen)\b")
@@ -96,3 +102,43 @@ def study_deviations(spec, conf_dir: Path = CONF_DIR) -> list[Deviation]:
                     deviations += file_deviations(path, config)
                     seen.add(config)
     return sorted(deviations, key=lambda d: (TAGS.index(d.tag), d.config, d.key))
+
+
+def flat_values(config: dict, prefix: str = "") -> dict[str, Any]:
+    """A resolved run config's scalar values by dotted key (`robot.integrator`), lists kept whole."""
+    flat = {}
+    for key, value in config.items():
+        if isinstance(value, dict):
+            flat.update(flat_values(value, f"{prefix}{key}."))
+        else:
+            flat[f"{prefix}{key}"] = value
+    return flat
+
+
+def written_equals(written: str, value: Any) -> bool:
+    """Whether a value as written in YAML is the value a run's config holds (numbers compared as numbers)."""
+    if yaml.safe_load(written) == value:
+        return True
+    try:
+        return float(written) == float(value)
+    except (TypeError, ValueError):
+        return False
+
+
+def as_run(deviations: list[Deviation], run_configs: list[dict]) -> list[Deviation]:
+    """The register as the runs used it: a value they all left as written stays; one they set otherwise is shown."""
+    used: dict[str, list] = {}
+    for config in run_configs:
+        for key, value in flat_values(config).items():
+            if value not in used.setdefault(key, []):
+                used[key].append(value)
+    kept, changed = [], []
+    for deviation in deviations:
+        values = used.get(f"{deviation.config.split('/')[0]}.{deviation.key}")
+        if not values or (len(values) == 1 and written_equals(deviation.value, values[0])):
+            kept.append(deviation)
+            continue
+        shown = ", ".join(str(value) for value in values)
+        reason = f"the config's {deviation.value} ({deviation.tag}): {deviation.reason}"
+        changed.append(Deviation(deviation.config, deviation.key, shown, SET_FOR_STUDY, reason))
+    return kept + changed

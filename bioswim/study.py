@@ -19,10 +19,11 @@ from bioswim.analysis.claims import ClaimResult, runs_in, select_rows
 from bioswim.analysis.figure_files import figure_mark, figure_title, placeholder_figure
 from bioswim.analysis.statistics import HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
-from bioswim.deviations import Deviation, study_deviations
+from bioswim.deviations import Deviation, as_run, study_deviations
 from bioswim.errors import ConfigError
+from bioswim.files import read_yaml
 from bioswim.provenance import PROVENANCE
-from bioswim.records import PLAN, STUDY_COPY, json_safe, loaded_result, read_plan, write_atomic
+from bioswim.records import CONFIG, PLAN, STUDY_COPY, json_safe, loaded_result, read_plan, write_atomic
 from bioswim.report import FIGURES, render_report
 from bioswim.sweep.study_spec import StudySpec, load_study
 from bioswim.wording import counted
@@ -228,12 +229,18 @@ def run_commits(results: dict[str, dict[str, Any] | None]) -> dict[str, list[str
     return commits
 
 
+def deviations_as_run(study_dir: Path, spec: StudySpec, results: dict[str, dict[str, Any] | None]) -> list[Deviation]:
+    """The register of the study's tagged config values, as its finished runs' configs used them."""
+    configs = [read_yaml(study_dir / "runs" / name / CONFIG) for name, result in results.items() if result]
+    return as_run(study_deviations(spec), configs)
+
+
 def study_outcome(study_dir: Path) -> StudyOutcome:
     """What a study folder's records say: its summary, claims, values and deviations; nothing is written."""
     plan, spec, results, summary = study_records(study_dir)
     return StudyOutcome(
         spec, summary, check_claims(spec, summary), measure_values(spec, summary), plan["profile"],
-        study_deviations(spec), run_commits(results),
+        deviations_as_run(study_dir, spec, results), run_commits(results),
     )  # fmt: skip
 
 
@@ -267,7 +274,8 @@ def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
                     import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
                 except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
                     placeholder_figure(path, f"not drawn: no finished run has {exc}")
-    outcome = StudyOutcome(spec, summary, claims, values, profile, study_deviations(spec), run_commits(results))
+    deviations = deviations_as_run(study_dir, spec, results)
+    outcome = StudyOutcome(spec, summary, claims, values, profile, deviations, run_commits(results))
     write_atomic(out_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome
 

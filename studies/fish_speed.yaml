@@ -4,11 +4,12 @@
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 5
 description: Square, sine and triangle servo commands × frequency × amplitude on the fish ODE
-runtime: about 7 s (312 runs)
+runtime: about 30 s (312 runs)
 robot: fish_ode
 task: swim_speed
 algo: waveform
 overrides:
+  robot.integrator: backward_euler  # paper: its simulator was "updated using the backward Euler integration scheme"
   task.episode_s: 40.0  # long enough to settle; mean speed over the last 20 s
   task.transient_s: 20.0
 sweep:

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from bioswim.config import CONF_DIR
-from bioswim.deviations import entry_values, study_deviations, tag_of
+from bioswim.deviations import SET_FOR_STUDY, as_run, entry_values, study_deviations, tag_of, written_equals
 from bioswim.sweep.study_spec import list_studies, load_study
 
 SEEDS = Path(__file__).resolve().parents[2] / "shared" / "seeds"
@@ -93,3 +93,17 @@ def test_a_tag_needs_its_word_at_a_clause_start():
     )
     assert tag_of("fitted: to the paper's ≈ 5° joints")[0] == "fitted"
     assert tag_of("the paper's chosen value") is None
+
+
+def test_the_register_shows_what_the_runs_used_where_a_study_set_a_tagged_key():
+    written = study_deviations(load_study(list_studies()["fish_speed"]))
+    runs = [{"robot": {"integrator": "backward_euler", "flow_speed_m_s": 0.06}, "task": {"amplitude_deg": a}}
+            for a in (20, 30)]  # fmt: skip
+    shown = {d.key: d for d in as_run(written, runs)}
+    assert shown["integrator"].value == "backward_euler" and shown["integrator"].tag == SET_FOR_STUDY
+    assert shown["integrator"].reason.startswith("the config's exact (changed from the paper): ")
+    assert shown["amplitude_deg"].value == "20, 30" and shown["amplitude_deg"].tag == SET_FOR_STUDY
+    assert shown["flow_speed_m_s"] == next(d for d in written if d.key == "flow_speed_m_s")  # as written: kept
+    assert shown["mass_kg"].tag == "chosen"  # a key the runs' configs do not hold is kept as written
+    assert [d.tag for d in as_run(written, [])] == [d.tag for d in written]  # no finished run: the config's
+    assert written_equals("1.0e-3", 0.001) and written_equals("60.0", 60) and not written_equals("exact", 1.0)

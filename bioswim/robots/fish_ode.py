@@ -28,7 +28,7 @@ from scipy.linalg import expm
 
 from bioswim.quantities import RADIAN_SPAN_MAX, AngularSpeed, Coefficient, CoefficientOrZero, Mass, Speed, SpeedOrZero
 from bioswim.robots.divergence import Diverged
-from bioswim.robots.fish_ode_schemes import STEPS
+from bioswim.robots.fish_ode_schemes import STEPS, Stage
 
 
 @dataclass(frozen=True)
@@ -70,7 +70,6 @@ class FishODE:
 
     # the readouts a task records, in order (each a method of the same name)
     READOUTS = ("position", "forward_speed", "fin_angle", "fin_rate", "servo_angle", "thrust_per_mass")
-    STATE = ("servo", "fin", "fin_rate", "position", "speed", "thrust")  # a BatchIntegrator's arrays
 
     def __init__(
         self,
@@ -110,7 +109,6 @@ class FishODE:
             hold=hold,
             ramp=ramp,
         )
-        self._single = BatchIntegrator(self.coefficients, 1) if integrator != "exact" else None  # its scalar path
         self.reset()
 
     def reset(self, rng: np.random.Generator | None = None) -> None:
@@ -167,17 +165,13 @@ class FishODE:
             raise Diverged(f"forward speed {speed!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
 
     def _step_scheme(self, command: float, nstep: int) -> None:
-        """The scalar step by one of the step-by-step schemes: the batched path, for one fish (kept)."""
-        fish = self._single
-        for name, value in zip(self.STATE, (self._servo, self._fin, self._fin_rate, self._position, self._speed,
-                                            self._thrust), strict=True):  # fmt: skip
-            getattr(fish, name)[0] = value
-        with np.errstate(over="ignore", invalid="ignore"):
+        """The scalar step by one of the step-by-step schemes, on numpy scalars."""
+        state = Stage(self._servo, self._fin, self._fin_rate, self._position, self._speed, self._thrust)
+        step = STEPS[self.coefficients.integrator]
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
             for _ in range(nstep):
-                fish.step(np.array([command]))
-        self._servo, self._fin, self._fin_rate, self._position, self._speed, self._thrust = (
-            float(getattr(fish, name)[0]) for name in self.STATE
-        )
+                state = step(state, np.float64(command), self.coefficients)
+        self._servo, self._fin, self._fin_rate, self._position, self._speed, self._thrust = map(float, state)
         if not abs(self._speed) <= self.speed_bound_m_s:  # also catches NaN
             raise Diverged(f"forward speed {self._speed!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
 
@@ -251,7 +245,9 @@ class BatchIntegrator:
         """One integration step of every fish under its held command (B,), by the model's integrator."""
         c = self.c
         if c.integrator != "exact":
-            STEPS[c.integrator](self, command, c)
+            state = Stage(self.servo, self.fin, self.fin_rate, self.position, self.speed, self.thrust)
+            for target, value in zip(state, STEPS[c.integrator](state, command, c), strict=True):
+                target[...] = value
             return
         a, b, d, e = self._scratch
         servo, fin_command, fin_ramp = self.servo, self.fin_inputs[2], self.fin_inputs[3]

@@ -24,6 +24,7 @@ from stable_baselines3.common.preprocessing import get_action_dim
 from stable_baselines3.common.torch_layers import create_mlp
 from stable_baselines3.common.vec_env import VecEnvWrapper
 from stable_baselines3.sac.policies import SACPolicy
+from timing import in_abba_order, rate
 from torch import nn
 
 import bioswim  # noqa: F401
@@ -54,21 +55,6 @@ class TimedVecEnv(VecEnvWrapper):
         result = self.venv.step_wait()
         self.seconds += time.perf_counter() - start
         return result
-
-
-def in_abba_order(first, second) -> tuple[list[float], list[float]]:
-    """Two calls of each of two measurements, in the order A B B A, so that a drift of the machine cancels."""
-    a, b = [first()], [second()]
-    b.append(second())
-    a.append(first())
-    return a, b
-
-
-def rate(learn, steps: int) -> float:
-    """Env steps per second of one call."""
-    start = time.perf_counter()
-    learn()
-    return steps / (time.perf_counter() - start)
 
 
 def main() -> None:

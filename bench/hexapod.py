@@ -3,19 +3,22 @@
 Targets: env step ≥ 85% of the raw `mujoco.mj_step(model, data, nstep=frame_skip)` rate (issue 7), timed in
 alternating chunks so that both see the same load; PPO with `algo=ppo_hexapod` ≥ 4× the env steps/s of SB3's
 PPO with its defaults (`algo=ppo`: one env, minibatch 64, 10 epochs) on the same flat-ground walk (issue 21),
-both trained in this one process. The levers are added one at a time, each line's gain over the one before
-being its share: 16 envs (one policy call for all), minibatches of 512, the envs stepped in 2 threads, and
-observation and reward normalization with the zoo's narrower first exploration. `python bench/hexapod.py ppo`
-measures only PPO.
+both trained in this one process, two runs each in the order A B B A. Before that, the levers one at a time,
+each line's gain over the one before being its share: 16 envs (one policy call for all), minibatches of 512,
+the envs stepped in 2 threads, and reward normalization. Last, the physics ceiling: raw `mj_step` alone, in as
+many threads as ppo_hexapod's env threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1),
+against the defaults' rate. `python bench/hexapod.py ppo` measures only PPO.
 """
 
 from __future__ import annotations
 
 import sys
+import threading
 import time
 
 import mujoco
 import numpy as np
+from timing import in_abba_order
 
 from bioswim.entries import make_algo, make_robot, make_task
 
@@ -33,7 +36,7 @@ LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=p
 def rates(roughness_h: float) -> tuple[float, float]:
     """Raw mj_step(nstep) calls/s and TerrainWalk.step calls/s on a terrain of the given roughness."""
     robot = make_robot("hexapod", terrain_roughness_h=roughness_h)
-    task = make_task("terrain_walk", robot, episode_steps=10**9)
+    task = make_task("terrain_walk", robot, episode_steps=10**6)
     task.reset(seed=0)
     model, data, nstep = robot.model, robot.data, task.nstep
     actions = np.random.default_rng(0).uniform(-0.3, 0.3, size=(CALLS, robot.joint_count)).astype(np.float32)
@@ -65,16 +68,47 @@ def ppo_rate(algo_name: str, overrides: dict, steps: int) -> float:
     return rate
 
 
+def physics_ceiling(threads: int, steps: int = CHUNKS * CALLS) -> float:
+    """Raw mj_step(nstep) calls/s from the flat walk's start, `threads` robots at once, at PPO's first actions."""
+    tasks = [make_task("terrain_walk", make_robot("hexapod"), episode_steps=10**6) for _ in range(threads)]
+    robot = tasks[0].robot
+    draws = np.random.default_rng(0).standard_normal((steps, robot.joint_count))
+    actions = np.clip(draws, -1.0, 1.0) * robot.max_joint_speed_rad_s
+
+    def walk(task) -> None:
+        task.reset(seed=0)
+        model, data = task.robot.model, task.robot.data
+        for action in actions:
+            data.ctrl[:] = action
+            mujoco.mj_step(model, data, nstep=task.nstep)
+
+    workers = [threading.Thread(target=walk, args=(task,)) for task in tasks]
+    start = time.perf_counter()
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join()
+    return threads * steps / (time.perf_counter() - start)
+
+
 def ppo_levers() -> None:
-    """Each lever's env steps/s and its gain, then the whole ratio against the defaults."""
+    """Each lever's env steps/s and its gain over the line above: its share of the whole."""
     rates_per_lever = []
     for label, (algo_name, overrides) in LEVERS.items():
         steps = PPO_STEPS["levers" if rates_per_lever else "defaults"]
         rates_per_lever.append(ppo_rate(algo_name, overrides, steps))
         gain = rates_per_lever[-1] / rates_per_lever[-2] if len(rates_per_lever) > 1 else 1.0
         print(f"PPO {label}: {rates_per_lever[-1]:.0f} env steps/s (×{gain:.2f} over the line above)", flush=True)
-    ratio = rates_per_lever[-1] / rates_per_lever[0]
-    print(f"PPO algo=ppo_hexapod against SB3's defaults: ×{ratio:.2f}  (target ≥ 4; ≥ 4,000 env steps/s)")
+
+
+def ppo_ratio() -> float:
+    """algo=ppo_hexapod's env steps/s against SB3's defaults', two runs each in the order A B B A; the defaults'."""
+    defaults, ours = in_abba_order(
+        lambda: ppo_rate("ppo", {}, PPO_STEPS["defaults"]), lambda: ppo_rate("ppo_hexapod", {}, PPO_STEPS["levers"])
+    )
+    print(f"PPO SB3's defaults {sum(defaults) / 2:.0f}, algo=ppo_hexapod {sum(ours) / 2:.0f} env steps/s (two runs "
+          f"each, A B B A): ×{sum(ours) / sum(defaults):.2f}  (target ≥ 4; ≥ 4,000 env steps/s)")  # fmt: skip
+    return sum(defaults) / 2
 
 
 def main() -> None:
@@ -85,6 +119,11 @@ def main() -> None:
             print(f"terrain {roughness:g}H: raw mj_step(nstep=4) {raw:.0f}/s, TerrainWalk.step {env:.0f}/s: "
                   f"{env / raw:.2f}  (target ≥ 0.85)")  # fmt: skip
     ppo_levers()
+    defaults = ppo_ratio()
+    threads = make_algo("ppo_hexapod", profile="full").env_threads
+    ceiling = physics_ceiling(threads)
+    print(f"physics ceiling: raw mj_step in {threads} threads at PPO's first actions {ceiling:.0f} env steps/s, "
+          f"×{ceiling / defaults:.2f} SB3's defaults")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -39,6 +39,18 @@ def test_threaded_steps_match_dummy_vec_env(threads):
     threaded.close()
 
 
+def test_a_later_step_leaves_earlier_infos_alone():
+    env = ThreadedVecEnv(copies(2), 2)
+    env.reset()
+    actions = np.zeros((2, 18), dtype=np.float32)
+    first = env.step(actions)[3]
+    kept = [dict(info) for info in first]
+    for _ in range(7):  # past the episodes' end, so the envs write terminal observations into their infos
+        env.step(actions)
+    assert first == kept
+    env.close()
+
+
 def test_an_env_error_reaches_the_caller():
     env = ThreadedVecEnv(copies(2), 2)
     env.reset()

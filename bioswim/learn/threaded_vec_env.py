@@ -2,13 +2,14 @@
 
 Each thread steps its own slice of the envs (env i in slice i mod threads), so an env is only ever touched by
 one thread and its buffer slots by that thread alone. The Python around each `mj_step` still takes turns on the
-GIL; the physics runs in parallel. With one thread it is DummyVecEnv, step for step.
+GIL; the physics runs in parallel. With one thread it is DummyVecEnv, step for step. The infos are handed on as
+one-level copies, not DummyVecEnv's deep copy: each env step makes a fresh info dict (and a fresh terminal
+observation), so copying the dicts is enough to keep a later step's writes out of an earlier step's infos.
 """
 
 from __future__ import annotations
 
 from concurrent.futures import ThreadPoolExecutor
-from copy import deepcopy
 
 import numpy as np
 from stable_baselines3.common.vec_env import DummyVecEnv
@@ -32,7 +33,12 @@ class ThreadedVecEnv(DummyVecEnv):
         else:
             for done in [self._pool.submit(self._step_slice, indices) for indices in self._slices]:
                 done.result()  # re-raises an env's exception here
-        return self._obs_from_buf(), np.copy(self.buf_rews), np.copy(self.buf_dones), deepcopy(self.buf_infos)
+        return (
+            self._obs_from_buf(),
+            np.copy(self.buf_rews),
+            np.copy(self.buf_dones),
+            [dict(info) for info in self.buf_infos],
+        )
 
     def _step_slice(self, indices: range) -> None:
         """DummyVecEnv's step of each env in the slice, into its own buffer slots."""

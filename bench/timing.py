@@ -1,0 +1,20 @@
+"""What the benches share: a rate of one timed call, and two measurements taken in the order A B B A."""
+
+from __future__ import annotations
+
+import time
+
+
+def in_abba_order(first, second) -> tuple[list[float], list[float]]:
+    """Two calls of each of two measurements, in the order A B B A, so that a drift of the machine cancels."""
+    a, b = [first()], [second()]
+    b.append(second())
+    a.append(first())
+    return a, b
+
+
+def rate(call, count: int) -> float:
+    """`count` (env steps, updates) per second of one call."""
+    start = time.perf_counter()
+    call()
+    return count / (time.perf_counter() - start)

@@ -30,9 +30,23 @@ profiles:
       algo.frequencies_hz: [0.5, 1.6, 3.0, 4.5]
 claims:
   - id: square_fastest
-    text: With the fin's own stiffness, the square wave is the fastest at every swept frequency
+    text: With the fin's own stiffness, the square wave is the fastest at every swept frequency where its servo completes the stroke
     paper: It can be deduced that the square wave control is the most effective, surpassing both the sinusoidal and the triangular forcings.
     paper_value: every frequency ("surpassing both")
+    figure: Fig. 8
+    looser: "counted only where the square command's servo swings ≥ 90% of its ±Φ stroke (servo_stroke_fraction; 90% chosen): above that the servo, at its top speed all the way, turns every command into the same triangle-like swing, so the waveforms no longer differ; the frequencies left out are in the table below"
+    check:
+      _target_: bioswim.analysis.claims_sweeps.wins_at_fraction
+      metric: mean_speed
+      contender: {waveform: square}
+      over: frequency_hz
+      by: [tail_stiffness_nm_per_rad]
+      min_fraction: 1.0
+      where: {tail_stiffness_nm_per_rad: 0.0028}
+      contender_at_least: {servo_stroke_fraction: 0.9}
+  - id: square_fastest_at_every_frequency
+    kind: bioswim
+    text: With the fin's own stiffness, the square wave is the fastest at every swept frequency, those where its servo falls short of the stroke included
     figure: Fig. 8
     check:
       _target_: bioswim.analysis.claims_sweeps.wins_at_fraction
@@ -92,3 +106,9 @@ tables:
     metric: mean_speed
     over: frequency_hz
     by: [tail_stiffness_nm_per_rad, waveform]
+  - _target_: bioswim.analysis.tables.pivot_means
+    title: "The servo's swing as a fraction of the command's ±Φ stroke, with the fin's own stiffness (square_fastest counts the frequencies where square's is ≥ 0.9)"
+    value: servo_stroke_fraction
+    rows: frequency_hz
+    columns: waveform
+    where: {tail_stiffness_nm_per_rad: 0.0028}

@@ -186,6 +186,24 @@ def test_wins_at_fraction(square, verdict):
     assert result.verdict == verdict
 
 
+@pytest.mark.parametrize(
+    ("stroke", "verdict"),
+    [
+        ([1.0, 1.0, 0.5], HOLDS),  # square loses only at 2 Hz, where its servo swings half its stroke: not counted
+        ([1.0, 1.0, 0.9], FAILS),  # the edge: a stroke at the floor counts
+        ([1.0, 1.0, 1.0], FAILS),
+    ],
+)
+def test_wins_at_fraction_counts_only_values_where_the_contender_reaches_its_floors(stroke, verdict):
+    frame = sweep_rows({"square": [2.0, 5.0, 1.0], "sine": [1.0, 4.0, 2.0]}, [0.5, 1.0, 2.0])
+    frame["stroke"] = [*stroke, 1.0, 1.0, 0.1]  # square's rows, then sine's (sine's own stroke is not a floor)
+    result = claims_sweeps.wins_at_fraction(
+        frame, "v", {"waveform": "square"}, "f", [], 1.0, contender_at_least={"stroke": 0.9}, deterministic=True
+    )
+    assert result.verdict == verdict
+    assert "counting only values where its stroke ≥ 0.9" in result.expected
+
+
 def test_wins_at_fraction_is_inconclusive_from_one_seed_of_a_random_study():
     frame = sweep_rows({"square": [2.0, 5.0, 3.0], "sine": [1.0, 4.0, 2.0]}, [0.5, 1.0, 2.0])
     assert claims_sweeps.wins_at_fraction(frame, "v", {"waveform": "square"}, "f", [], 1.0).verdict == INCONCLUSIVE

@@ -75,3 +75,26 @@ def test_report_tables_give_the_claims_interval():
     assert cell == f"{expected.estimate:.4g} [{expected.low:.4g}, {expected.high:.4g}]"
     one = group_means(summary.iloc[:1], ["speed"], ["gait"]).loc[0, "speed"]
     assert one == "1"  # one run: no interval
+
+
+def test_a_pivot_table_averages_the_selected_finished_runs_per_cell():
+    import pandas as pd
+
+    from bioswim.analysis.tables import pivot_means
+
+    summary = pd.DataFrame(
+        {
+            "status": ["ok", "ok", "ok", "failed", "ok"],
+            "stiffness": [0.0028, 0.0028, 0.0028, 0.0028, 0.02],
+            "f": [1.0, 1.0, 2.0, 2.0, 1.0],
+            "wave": ["square", "square", "sine", "square", "square"],
+            "stroke": [0.9, 1.0, 0.5, 7.0, 0.1],
+        }
+    )
+    table = pivot_means(summary, "stroke", "f", "wave", where={"stiffness": 0.0028})
+    assert list(table.columns) == ["f", "sine", "square"]
+    assert table.loc[table["f"] == 1.0, "square"].item() == pytest.approx(0.95)  # two seeds, 0.02's row left out
+    assert table.loc[table["f"] == 2.0, "sine"].item() == 0.5
+    assert np.isnan(table.loc[table["f"] == 2.0, "square"].item())  # its only run failed: no value
+    with pytest.raises(KeyError):
+        pivot_means(summary, "speed", "f", "wave")

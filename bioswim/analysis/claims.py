@@ -28,7 +28,7 @@ from bioswim.analysis.statistics import (
     mean_interval,
     ratio_interval,
 )
-from bioswim.analysis.tables import group_label, ok_runs
+from bioswim.analysis.tables import group_label, ok_runs, select_rows
 
 SYMBOLS = {">=": "≥", ">": ">", "<=": "≤", "<": "<"}
 
@@ -60,15 +60,6 @@ def threshold_text(op: str, threshold) -> str:
 def selection_text(where: dict[str, Any] | None) -> str:
     """' (k=v, ...)' for a row selection, '' for none."""
     return " (" + ", ".join(f"{k}={v}" for k, v in where.items()) + ")" if where else ""
-
-
-def select_rows(summary: pd.DataFrame, where: dict[str, Any] | None) -> pd.DataFrame:
-    """The rows whose columns have the given values (all rows when where is empty)."""
-    for key, value in (where or {}).items():
-        if key not in summary:
-            raise KeyError(key)  # no finished run reported it (or the study names a column that does not exist)
-        summary = summary[np.isclose(summary[key], value) if isinstance(value, float) else summary[key] == value]
-    return summary
 
 
 def per_run(rows: pd.DataFrame, metric: str) -> pd.Series:

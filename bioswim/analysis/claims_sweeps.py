@@ -28,13 +28,14 @@ from bioswim.analysis.statistics import (
 from bioswim.analysis.tables import group_label, ok_runs
 
 
-def seed_curves(rows: pd.DataFrame, metric: str, keys: list[str]):
-    """(seed, curve) per seed: the metric averaged over the rows of each combination of keys."""
+def seed_curves(rows: pd.DataFrame, metric: str, keys: list[str], also: tuple[str, ...] = ()):
+    """(seed, curve) per seed: the metric (and the columns `also`) averaged over each combination of keys."""
     rows = ok_runs(rows)
-    if metric not in rows:
-        raise KeyError(metric)
+    for column in (metric, *also):
+        if column not in rows:
+            raise KeyError(column)
     for seed, group in rows.groupby("seed", sort=True):
-        yield seed, group.groupby(keys, sort=True)[metric].mean().reset_index()
+        yield seed, group.groupby(keys, sort=True)[[metric, *also]].mean().reset_index()
 
 
 def wins_at_fraction(
@@ -45,27 +46,33 @@ def wins_at_fraction(
     by: list[str],
     min_fraction: float,
     where: dict[str, Any] | None = None,
+    contender_at_least: dict[str, float] | None = None,
     deterministic: bool = False,
 ) -> ClaimResult:
     """The contender has the strictly highest metric at ≥ min_fraction of the values of `over`, per group of `by`.
 
-    The fraction is computed per seed, then averaged over seeds with its interval.
+    The fraction is computed per seed, then averaged over seeds with its interval. With `contender_at_least`
+    ({column: minimum}), a value of `over` counts only where the contender's rows reach every minimum there.
     """
     ((key, value),) = contender.items()
+    floors = dict(contender_at_least or {})
     intervals, used = {}, 0
     for label, rows in groups_of(select_rows(summary, where), list(by)):
         fractions = []
-        for _, curve in seed_curves(rows, metric, [over, key]):
+        for _, curve in seed_curves(rows, metric, [over, key], tuple(floors)):
             wins = [
                 bool(at[metric][at[key] == value].max() > at[metric][at[key] != value].max())
                 for _, at in curve.groupby(over)
-                if (at[key] == value).any() and (at[key] != value).any()
+                if (at[key] == value).any()
+                and (at[key] != value).any()
+                and all(at[column][at[key] == value].min() >= floor for column, floor in floors.items())
             ]
             if wins:
                 fractions.append(float(np.mean(wins)))
         used += runs_in(ok_runs(rows))
         intervals[label] = mean_interval(fractions) if fractions else "no value of the sweep with a rival"
     expected = f"fraction of {over} values where {key}={value} has the highest {metric}{selection_text(where)}"
+    expected += "".join(f", counting only values where its {column} ≥ {floor:g}" for column, floor in floors.items())
     return judged(
         expected, "fraction of the swept values won, per seed", ">=", min_fraction, intervals, deterministic, used
     )

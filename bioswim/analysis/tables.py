@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from typing import Any
+
+import numpy as np
 import pandas as pd
 
 from bioswim.analysis.statistics import mean_interval
@@ -10,6 +13,15 @@ from bioswim.analysis.statistics import mean_interval
 def ok_runs(summary: pd.DataFrame) -> pd.DataFrame:
     """The runs that finished `ok`."""
     return summary[summary["status"] == "ok"] if "status" in summary else summary
+
+
+def select_rows(summary: pd.DataFrame, where: dict[str, Any] | None) -> pd.DataFrame:
+    """The rows whose columns have the given values (all rows when where is empty)."""
+    for key, value in (where or {}).items():
+        if key not in summary:
+            raise KeyError(key)  # no finished run reported it (or the study names a column that does not exist)
+        summary = summary[np.isclose(summary[key], value) if isinstance(value, float) else summary[key] == value]
+    return summary
 
 
 def seed_mean(summary: pd.DataFrame, metric: str, keys: list[str]) -> pd.DataFrame:
@@ -80,6 +92,19 @@ def group_means(summary: pd.DataFrame, metrics: list[str], by: list[str], title:
         rows.append(row)
     table = pd.DataFrame(rows, columns=[*by, "runs", *present])
     table.attrs["title"] = title or f"Means by {', '.join(by)}"
+    return table
+
+
+def pivot_means(
+    summary: pd.DataFrame, value: str, rows: str, columns: str, where: dict[str, Any] | None = None, title: str = ""
+) -> pd.DataFrame:
+    """The finished runs' mean `value` (those `where` selects), a row per value of `rows`, a column per `columns`."""
+    selected = ok_runs(select_rows(summary, where))
+    if value not in selected:
+        raise KeyError(value)
+    table = selected.groupby([rows, columns])[value].mean().unstack(columns).sort_index().reset_index()
+    table.columns = [str(column) for column in table.columns]
+    table.attrs["title"] = title or f"{value}: rows {rows}, columns {columns}"
     return table
 
 

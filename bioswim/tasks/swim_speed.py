@@ -153,7 +153,10 @@ class SwimSpeed(gym.Env):
         return SwimRecord(self)
 
     def episode_metrics(self, commands: np.ndarray, states: np.ndarray) -> dict[str, float]:
-        """Mean speed, bang-bang fraction, thrust and fin amplitude after the transient; the command's frequency.
+        """Mean speed, bang-bang fraction, thrust, fin amplitude and servo stroke after the transient; the frequency.
+
+        The servo stroke is the servo's swing (max − min) as a fraction of the command's 2Φ: below 1 the servo
+        no longer completes the commanded stroke.
 
         The thrust is the ODE fish's modelled thrust (`mean_thrust_n`) or, for a robot that can only report the
         water's net force on its body (thrust less drag, the MuJoCo fish), the mean of that (`mean_water_force_n`).
@@ -166,6 +169,7 @@ class SwimSpeed(gym.Env):
             "mean_speed": mean_speed(state["position"], times, self.transient_s),
             "bang_bang_fraction": bang_bang_fraction(commands[commanded_after]),
             "fin_amplitude_deg": float(np.degrees(np.max(np.abs(state["fin_angle"][after])))),
+            "servo_stroke_fraction": float(np.ptp(state["servo_angle"][after]) / (2.0 * self.amplitude_rad)),
             "dominant_frequency_hz": dominant_frequency(commands, self.control_dt_s),
         }
         if "thrust_per_mass" in state:

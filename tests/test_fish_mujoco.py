@@ -9,7 +9,7 @@ import pytest
 from bioswim.control.waveform import unit_wave
 from bioswim.entries import make_robot, make_task
 from bioswim.robots.divergence import Diverged
-from bioswim.robots.fish_mujoco import XML_PATH, FishMujoco
+from bioswim.robots.fish_mujoco import ROOT, XML_PATH, FishMujoco
 
 CONTROL_DT = 0.02  # the task's control step
 SWIM_S, TRANSIENT_S = 20.0, 10.0  # the speed settles within a few seconds; it is measured over the last 10 s
@@ -126,6 +126,40 @@ def test_square_wave_is_fastest_at_most_frequencies(robot, square_sweep):
     triangle = mean_speed(swim(robot, waves("triangle", FREQUENCIES, 40.0)))
     assert np.mean((square >= sine) & (square >= triangle)) >= 0.75
     assert square.max() > max(sine.max(), triangle.max())
+
+
+def clamped_thrust(robot: FishMujoco, amplitude_deg: float, frequency_hz: float, periods: int = 3):
+    """Thrust (N) and the fin's largest angle (rad) of square waves, the body held still in the flow.
+
+    The thrust is the mean water force over the periods after the first, less the force with the fin at rest.
+    """
+
+    def mean_force(amplitude_rad: float) -> tuple[float, float]:
+        robot.reset()
+        per_period = round(1.0 / (frequency_hz * robot.timestep_s))
+        force, fin = [], []
+        for step in range(per_period * (periods + 1)):
+            robot.data.ctrl[0] = amplitude_rad * (1.0 if step % per_period < per_period / 2 else -1.0)
+            mujoco.mj_step(robot.model, robot.data)
+            robot.data.qpos[ROOT] = robot.data.qvel[ROOT] = 0.0  # the body held still, as on a force sensor
+            if step >= per_period:
+                force.append(robot.water_force_n())
+                fin.append(abs(robot.fin_angle()))
+        return float(np.mean(force)), max(fin)
+
+    thrust, fin_max = mean_force(math.radians(amplitude_deg))
+    return thrust - mean_force(0.0)[0], fin_max
+
+
+def test_clamped_mean_thrust_is_linear_in_omega_squared_alpha_max_squared(robot):
+    """The paper's law behind eq. 5 (Ct fitted over φc = 20°, 40°, 50° and f = 0.2-1.2 Hz): F̄ ∝ ω² α*max²."""
+    rows = [(*clamped_thrust(robot, phi, f), f) for phi in (20, 40, 50) for f in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2)]
+    thrust, fin_max, frequency = (np.array(column) for column in zip(*rows, strict=True))
+    law = (2 * math.pi * frequency) ** 2 * fin_max**2
+    slope = float(law @ thrust / (law @ law))  # a line through the origin, as eq. 5 has no thrust offset
+    r_squared = 1.0 - np.sum((thrust - slope * law) ** 2) / np.sum((thrust - thrust.mean()) ** 2)
+    assert slope > 0.0
+    assert r_squared >= 0.9
 
 
 def test_servo_follows_a_slow_command_and_lags_a_fast_one(robot):

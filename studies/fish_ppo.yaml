@@ -10,6 +10,7 @@ task: swim_speed
 algo: ppo
 evaluate: square_waves
 overrides:
+  robot.integrator: backward_euler  # paper: its simulator was "updated using the backward Euler integration scheme"
   task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
   task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half
 sweep:

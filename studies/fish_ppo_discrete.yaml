@@ -1,15 +1,17 @@
-# Seed 001, Fig. 11 and 12: PPO choosing among φc ∈ {−40°, 0, 40°}. The paper: PPO finds the square wave
-# near the best frequency, limited by the coarse sampling interval. Each run compares its best evaluated
-# episode with square waves on the same task (same episode, same measurement).
+# Seed 001, Fig. 11 and 12: PPO choosing among φc ∈ {−40°, 0, 40°}, in the RL episode of the paper's simulator
+# (400 steps of 20 ms). The paper ran it on its robot (fish_ppo_robot: the robot's 50-ms protocol). The paper:
+# PPO finds the square wave near the best frequency, limited by the coarse sampling interval. Each run
+# compares its best evaluated episode with square waves on the same task (same episode, same measurement).
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 11, 12
-description: Discrete PPO (φc ∈ {−Φ, 0, Φ}, Φ = 40°) finds the square wave near the best frequency
+description: Discrete PPO (φc ∈ {−Φ, 0, Φ}, Φ = 40°) in the simulator's episodes finds the square wave near the best frequency
 runtime: about 1 minute a seed at 100k env steps, 5 seeds ≈ 5 minutes
 robot: fish_ode
 task: swim_speed_discrete
 algo: ppo_discrete
 evaluate: square_waves
 overrides:
+  robot.integrator: backward_euler  # paper: its simulator was "updated using the backward Euler integration scheme"
   task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
   task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half
 sweep:

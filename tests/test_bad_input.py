@@ -131,8 +131,12 @@ OVERRIDE_CASES = {
         ["unknown key hydra.launcher.njobs", "joblib", "n_jobs"],
     ),
     "robot_the_task_is_not_for": (
-        ["study=fish_speed", "robot=beaver"],
+        ["study=fish_robot_sweep", "robot=beaver"],
         ["SwimSpeed does not fit robot", "Beaver", "command_limit_deg"],
+    ),
+    "robot_the_study_overrides_do_not_fit": (
+        ["study=fish_speed", "robot=beaver"],  # fish_speed sets robot.integrator, which the beaver has not
+        ["unknown key robot.integrator for robot=beaver", "allowed keys under robot", "web_fold_deg"],
     ),
     "robot_not_in_the_water": (
         ["study=hexapod_path", "robot=fish_ode"],

@@ -308,7 +308,10 @@ def _composition_message(exc: Exception, job: list[str], composer: JobComposer) 
         if f"'{key}'" in text and ("not in struct" in text or "Could not override" in text):
             parent, _, _ = key.rpartition(".")
             allowed = _keys_at(composer, job, parent)
-            return f"unknown key {key}; allowed keys{f' under {parent}' if parent else ''}: {allowed}"
+            group = key.split(".", 1)[0]
+            chosen = next((j for j in job if j.split("=", 1)[0] == group), None)  # e.g. robot=beaver
+            entry = f" for {chosen}" if chosen and "." in key else ""
+            return f"unknown key {key}{entry}; allowed keys{f' under {parent}' if parent else ''}: {allowed}"
     return text.splitlines()[0]
 
 

@@ -6,7 +6,7 @@
 paper: 002_c1c7387fa6a9a991.txt
 figure: Table 1
 description: PPO gaits on four terrains and the policy × terrain distance table
-runtime: 12 runs of 1M env steps, one at a time (each steps 16 envs in 2 threads), about 8 minutes a run here (≈ 1.6 hours)
+runtime: 12 runs of 1M env steps, one at a time (each steps 16 envs in 2 threads), 8-16 minutes a run here (1.6 hours beside other work)
 robot: hexapod
 task: terrain_walk
 algo: ppo_hexapod

@@ -14,7 +14,7 @@ evaluate: square_waves
 overrides:
   robot.timestep_s: 0.01  # chosen: divides the robot's 50-ms step (the servo and fin are exact for a held command)
   algo.total_steps: 120000  # paper: "after 120000 time steps with sampling time of 50 ms" (Fig. 11)
-  evaluate.frequencies_hz: [0.5, 0.75, 1.0, 1.25, 1.5, 1.67, 1.75, 2.0, 2.25, 2.5, 3.0, 3.33, 4.0, 5.0]  # chosen: 0.5-5 Hz with the square waves 50-ms steps draw exactly (10/k Hz: 5, 3.33, 2.5, 2, 1.67, 1.25, 1)
+  evaluate.frequencies_hz: [0.5, 0.75, 1.0, 1.25, 1.5, 1.67, 1.75, 2.0, 2.25, 2.5, 3.0, 3.33, 4.0, 5.0]  # chosen: 0.5-5 Hz, among them every square wave 50-ms steps draw exactly (10/k Hz: 5, 3.33, 2.5, 2, 1.67, 1.25, 1)
 sweep:
   algo: [ppo_discrete]
   task.amplitude_deg: [40]

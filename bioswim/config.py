@@ -156,3 +156,15 @@ def validate_resolved(container: dict[str, Any]) -> dict[str, dict[str, Any]]:
                     f" (it has no {exc.args[0]}); choose a robot this {section} is for"
                 ) from None
     return params
+
+
+def flat_items(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested config as {dotted.key: value}."""
+    items: dict[str, Any] = {}
+    for key, value in config.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            items.update(flat_items(value, f"{name}."))
+        else:
+            items[name] = value
+    return items

@@ -21,7 +21,7 @@ from typing import Any
 
 import yaml
 
-from bioswim.config import CONF_DIR
+from bioswim.config import CONF_DIR, flat_items
 from bioswim.files import read_text, read_yaml
 
 TAGS = ("changed from the paper", "fitted", "chosen")  # in the order the report lists them
@@ -104,17 +104,6 @@ def study_deviations(spec, conf_dir: Path = CONF_DIR) -> list[Deviation]:
     return sorted(deviations, key=lambda d: (TAGS.index(d.tag), d.config, d.key))
 
 
-def flat_values(config: dict, prefix: str = "") -> dict[str, Any]:
-    """A resolved run config's scalar values by dotted key (`robot.integrator`), lists kept whole."""
-    flat = {}
-    for key, value in config.items():
-        if isinstance(value, dict):
-            flat.update(flat_values(value, f"{prefix}{key}."))
-        else:
-            flat[f"{prefix}{key}"] = value
-    return flat
-
-
 def written_equals(written: str, value: Any) -> bool:
     """Whether a value as written in YAML is the value a run's config holds (numbers compared as numbers)."""
     if yaml.safe_load(written) == value:
@@ -129,7 +118,7 @@ def as_run(deviations: list[Deviation], run_configs: list[dict]) -> list[Deviati
     """The register as the runs used it: a value they all left as written stays; one they set otherwise is shown."""
     used: dict[str, list] = {}
     for config in run_configs:
-        for key, value in flat_values(config).items():
+        for key, value in flat_items(config).items():
             if value not in used.setdefault(key, []):
                 used[key].append(value)
     kept, changed = [], []

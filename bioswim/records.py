@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from bioswim.config import flat_items
 from bioswim.errors import ConfigError
 from bioswim.provenance import code_version
 
@@ -145,18 +146,6 @@ def finished_config_hash(run_dir: Path) -> str | None:
     """The config hash a run ended `ok` with (a rerun with that config may skip it), or None."""
     result = read_result(run_dir)
     return result.get("config_hash") if result is not None and result["status"] == "ok" else None
-
-
-def flat_items(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    """A nested config as {dotted.key: value}."""
-    items: dict[str, Any] = {}
-    for key, value in config.items():
-        name = f"{prefix}{key}"
-        if isinstance(value, dict):
-            items.update(flat_items(value, f"{name}."))
-        else:
-            items[name] = value
-    return items
 
 
 def runs_replaced(study_dir: Path, run_names: list[str], configs: list[dict]) -> dict[str, list[str]]:

@@ -10,6 +10,7 @@ from bioswim.control.waveform import unit_wave
 from bioswim.entries import make_robot, make_task
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.fish_mujoco import ROOT, XML_PATH, FishMujoco
+from bioswim.robots.slender_body_drag import axial_drag_parts
 
 CONTROL_DT = 0.02  # the task's control step
 SWIM_S, TRANSIENT_S = 20.0, 10.0  # the speed settles within a few seconds; it is measured over the last 10 s
@@ -90,12 +91,38 @@ def test_at_rest_the_flow_drags_it_downstream_and_a_held_command_lets_it_drift(r
     out = swim(robot, np.zeros((round(SWIM_S / CONTROL_DT), 1)))
     speed = out["forward_speed"][:, 0]
     assert np.all(np.diff(speed) < 0)  # it only ever speeds up downstream, towards the flow's speed
-    assert -0.06 < speed[-1] < -0.8 * 0.06
+    # under a quadratic drag k u² the speed through the water decays as u(t) = U / (1 + k U t / M)
+    flow = -robot.model.opt.wind[0]
+    k = -drag / flow**2
+    expected = flow / (1.0 + k * flow * SWIM_S / total_mass)
+    assert flow + speed[-1] == pytest.approx(expected, rel=0.1)  # MuJoCo's small linear viscous term aside
     assert np.all(out["fin_angle"] == 0.0) and np.all(out["servo_angle"] == 0.0)
 
 
-def test_flapping_pushes_it_upstream_against_the_flow(robot):
-    speeds = mean_speed(swim(robot, waves("square", [1.4, 1.6, 1.8], 40.0)))
+def test_its_drag_held_in_the_flow_is_the_slender_body_estimate():
+    """The torso's drag is its skin friction and form drag; a fin link's its skin friction and broadside term."""
+    fish = make_robot("fish_mujoco")
+    model = fish.model
+    flow, rho, nu = -model.opt.wind[0], model.opt.density, model.opt.viscosity / model.opt.density
+    expected = 0.0
+    for geom in np.flatnonzero(model.geom_bodyid > 0):
+        semi_axes = tuple(model.geom_size[geom])
+        friction, form = axial_drag_parts(semi_axes, 0.06, nu)  # the config's reference speed
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, geom)
+        frontal = math.pi * semi_axes[1] * semi_axes[2]
+        expected += friction + (form if name == "torso" else model.geom_fluid[geom, 1] * frontal)
+    with_viscous_term = fish.water_force_n()
+    model.opt.viscosity = 0.0  # MuJoCo's own linear (Stokes) term off: the quadratic terms are left
+    mujoco.mj_forward(model, fish.data)
+    assert -fish.water_force_n() == pytest.approx(rho * expected * flow**2, rel=1e-6)
+    assert with_viscous_term == pytest.approx(fish.water_force_n(), rel=0.1)
+    bluff = make_robot("fish_mujoco", drag_model="mujoco_default")
+    assert bluff.water_force_n() < 5.0 * with_viscous_term  # MuJoCo's defaults make a bluff body of it
+
+
+@pytest.mark.parametrize("amplitude_deg", [20.0, 30.0, 40.0])
+def test_flapping_pushes_it_upstream_against_the_flow(robot, amplitude_deg):
+    speeds = mean_speed(swim(robot, waves("square", [1.4, 1.6, 1.8], amplitude_deg)))
     assert np.all(speeds > 0.0)
 
 

@@ -2,16 +2,17 @@
 
 The model is `fish_mujoco.xml` beside this module: one slide joint along the body axis (the paper's fish swims
 in 1D), a servo-driven tail link and a compliant caudal-fin link on a spring, MuJoCo's ellipsoid fluid model
-with the tunnel's flow as `wind`, and the servo modelled as a hobby servo (position loop saturated at its stall
-torque, back-EMF damping) at the paper's fitted speed and gain. Sizes are dm_control's fish. `docs/models/
-fish_mujoco.md` gives each physics choice with its reason; `tests/test_fish_mujoco.py` checks them.
+with a slender-body estimate of each geom's drag and the tunnel's flow as `wind`, and the servo modelled as a
+hobby servo (position loop saturated at its stall torque, back-EMF damping) at the paper's fitted speed and
+gain. Sizes are dm_control's fish. `docs/models/fish_mujoco.md` gives each physics choice with its reason;
+`tests/test_fish_mujoco.py` checks them.
 """
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import mujoco
 import numpy as np
@@ -32,6 +33,7 @@ from bioswim.quantities import (
 )
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.mujoco_copy import BindsViews
+from bioswim.robots.slender_body_drag import mujoco_axial_coefficients
 
 XML_PATH = Path(__file__).with_name("fish_mujoco.xml")
 STATE_SPEC = int(mujoco.mjtState.mjSTATE_FULLPHYSICS)
@@ -48,6 +50,24 @@ def state_offsets(model: mujoco.MjModel, spec: int = STATE_SPEC) -> dict[int, in
             offset += mujoco.mj_stateSize(model, bit)
         bit <<= 1
     return offsets
+
+
+def set_slender_body_drag(spec: mujoco.MjSpec, speed: float, kinematic_viscosity: float) -> None:
+    """Give every fish geom the slender-body estimate of its drag along the body axis (MuJoCo's ellipsoid terms).
+
+    Each geom's skin friction becomes its slender coefficient; the torso, which only ever moves along its axis,
+    also takes its form drag as its blunt coefficient, while the fin links keep MuJoCo's default blunt term, the
+    broadside force of a plate flapping across the flow, which is their thrust.
+    """
+    for geom in spec.geoms:
+        if not geom.fluid_ellipsoid:
+            continue
+        blunt, slender = mujoco_axial_coefficients(tuple(geom.size), speed, kinematic_viscosity)
+        coefficients = np.array(geom.fluid_coefs)
+        coefficients[1] = slender
+        if geom.name == "torso":
+            coefficients[0] = blunt
+        geom.fluid_coefs = coefficients
 
 
 def move_virtual_mass_into_inertia(model: mujoco.MjModel) -> None:
@@ -86,6 +106,8 @@ class FishMujoco(BindsViews):
         flow_speed_m_s: SpeedOrZero,
         water_density_kg_m3: Density,
         water_viscosity_pa_s: ViscosityOrZero,
+        drag_model: Literal["slender_body", "mujoco_default"],
+        drag_reference_speed_m_s: Speed,
         command_limit_deg: Annotated[float, Field(gt=0, le=90)],
         timestep_s: Annotated[float, Field(gt=0, le=0.01)],
         speed_bound_m_s: Speed,
@@ -99,6 +121,8 @@ class FishMujoco(BindsViews):
         spec.option.density = water_density_kg_m3
         spec.option.viscosity = water_viscosity_pa_s
         spec.option.wind = [-flow_speed_m_s, 0.0, 0.0]
+        if drag_model == "slender_body":
+            set_slender_body_drag(spec, drag_reference_speed_m_s, water_viscosity_pa_s / water_density_kg_m3)
         servo_joint, fin_joint = spec.joint("tail1"), spec.joint("tail2")
         servo_joint.damping[0] = servo_stall_torque_nm / servo_speed_rad_s  # back-EMF: top speed Ω when saturated
         servo_joint.armature = servo_armature_kg_m2

@@ -8,7 +8,7 @@
   (geom density 1000 kg/m^3, a neutrally buoyant fish).
 
   The values below are placeholders for reading this file on its own: bioswim.robots.fish_mujoco.FishMujoco
-  sets the timestep, water, flow, servo and spring from its config (conf/robot/fish_mujoco.yaml) before it
+  sets the timestep, water, drag, flow, servo and spring from its config (conf/robot/fish_mujoco.yaml) before it
   compiles, and then moves the water's added mass into the bodies' inertia (see that module's docstring).
 -->
 <mujoco model="fish_mujoco">
@@ -34,7 +34,8 @@
   </asset>
 
   <default>
-    <!-- every geom of the fish: water's density, MuJoCo's ellipsoid fluid model with its default coefficients -->
+    <!-- every geom of the fish: water's density, MuJoCo's ellipsoid fluid model (its default coefficients here;
+         FishMujoco sets each geom's drag terms to a slender-body estimate, `drag_model` in its config) -->
     <geom type="ellipsoid" density="1000" fluidshape="ellipsoid" contype="0" conaffinity="0" material="body"/>
   </default>
 

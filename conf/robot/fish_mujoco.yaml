@@ -10,6 +10,8 @@ tail_damping_nms_per_rad: 1.0e-5  # the fin hinge's own damping (chosen: small; 
 flow_speed_m_s: 0.06  # U, the opposing water-tunnel flow, MuJoCo's wind along −x (paper, section III: 60 mm/s)
 water_density_kg_m3: 1000.0  # ρ of MuJoCo's fluid model (physics: water; dm_control's fish used 5000 for its drag model)
 water_viscosity_pa_s: 1.0e-3  # μ of MuJoCo's fluid model (physics: water at 20 °C)
+drag_model: slender_body  # physics: skin friction (Blasius) and form drag (Hoerner) as MuJoCo's coefficients; or mujoco_default
+drag_reference_speed_m_s: 0.06  # the speed through the water of the drag's Reynolds number; chosen: the tunnel's flow, where holding station is decided
 command_limit_deg: 60.0  # the servo's range, φc ∈ [−60°, 60°] (paper, section IV.A)
 timestep_s: 0.002  # physics step, implicitfast (chosen: at 0.5 ms the speed through the water moves by < 1%)
 speed_bound_m_s: 10.0  # a speed beyond this means the simulation diverged (chosen)

@@ -149,9 +149,11 @@ def paper_cell(cells: dict, key: float):
     return next((v for k, v in cells.items() if abs(float(k) - float(key)) < 1e-9), None)
 
 
-def summary_columns(summary: pd.DataFrame, columns: list[str], title: str = "") -> pd.DataFrame:
-    """The finished rows' given columns as they are (a study whose rows are points: A, B, C, ...)."""
-    runs = ok_runs(summary)
+def summary_columns(
+    summary: pd.DataFrame, columns: list[str], where: dict[str, Any] | None = None, title: str = ""
+) -> pd.DataFrame:
+    """The finished rows' given columns as they are (those `where` selects; rows that are points: A, B, C, ...)."""
+    runs = ok_runs(select_rows(summary, where))
     table = runs[[c for c in columns if c in runs]].reset_index(drop=True)
     table.attrs["title"] = title or ", ".join(columns)
     return table

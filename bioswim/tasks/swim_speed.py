@@ -70,6 +70,17 @@ class SwimSpeed(gym.Env):
         pixels: Annotated[int, Field(ge=16, le=512)],
     ) -> None:
         self.robot = robot
+        self.settings = {
+            "amplitude_deg": amplitude_deg,
+            "control_dt_s": control_dt_s,
+            "episode_s": episode_s,
+            "transient_s": transient_s,
+            "reward_window_s": reward_window_s,
+            "record_interval_s": record_interval_s,
+            "action": action,
+            "observation": observation,
+            "pixels": pixels,
+        }  # what `on_robot` builds the same task from
         self.discrete = action == "discrete"
         self.drawing = FishDrawing(pixels, pixels) if observation == "pixels" else None
         self.observes_command = observation == "state_command"
@@ -107,6 +118,10 @@ class SwimSpeed(gym.Env):
         episode, transient = task["episode_s"], task["transient_s"]
         if transient >= episode:
             raise ConfigError(f"task.transient_s={transient:g} must be shorter than task.episode_s={episode:g}")
+
+    def on_robot(self, robot) -> SwimSpeed:
+        """The same task on another fish (an ODE fish fitted to this one, say)."""
+        return SwimSpeed(robot, **self.settings)
 
     def control_times(self) -> np.ndarray:
         """Times (s) at the end of each control step of an episode (when its state is read)."""

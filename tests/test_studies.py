@@ -98,7 +98,7 @@ def unlabelled_axes(fig) -> list[str]:
 @pytest.fixture
 def drawn_figures(monkeypatch) -> dict[str, list[str]]:
     """Each figure file the plot functions save, by name: the labels its panels lack."""
-    from bioswim.analysis import figure_files, plots, plots_learning
+    from bioswim.analysis import figure_files, plots, plots_compare, plots_learning
 
     drawn, real = {}, figure_files.save
 
@@ -106,7 +106,7 @@ def drawn_figures(monkeypatch) -> dict[str, list[str]]:
         real(fig, path)  # the title is drawn as the figure is saved
         drawn[path.name] = unlabelled_axes(fig)
 
-    for module in (plots, plots_learning):
+    for module in (plots, plots_compare, plots_learning):
         monkeypatch.setattr(module, "save", recording)
     return drawn
 

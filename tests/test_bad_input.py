@@ -143,6 +143,14 @@ OVERRIDE_CASES = {
         ["UnderwaterMission does not fit robot", "FishODE"],
     ),
     "pgpe_without_coils": (["study=ubot_pgpe", "robot=fish_ode", "task.control_dt_s=0.04"], ["algo=pgpe", "ubot_rect"]),
+    "twin_fit_on_a_fish_without_its_fin_spring": (
+        ["study=fish_mujoco_fit", "robot=fish_ode"],
+        ["robot.tail_stiffness_nm_per_rad", "robot=fish_ode"],
+    ),
+    "twin_fit_grid_upside_down": (
+        ["study=fish_mujoco_fit", "algo.sweep_low_hz=3", "algo.sweep_high_hz=1"],
+        ["algo.sweep_high_hz=1", "algo.sweep_low_hz=3"],
+    ),
     "gait_of_another_robot": (["study=beaver_pitch", "robot=ubot_rect"], ["task.gait.thigh_length_m"]),
     "imu_slower_than_the_control": (["study=beaver_pitch", "task.imu_rate_hz=2"], ["task.imu_rate_hz", "at least"]),
     "start_pitch_too_wide": (["study=beaver_pitch", "task.initial_pitch_deg=60"], ["task.initial_pitch_deg", "30"]),

@@ -67,7 +67,7 @@ def fin_natural_frequency(fish) -> float:
 def test_the_twin_fitted_to_the_recordings_finds_the_fins_resonance_and_the_drag(stiffness):
     fish = make_robot("fish_mujoco", tail_stiffness_nm_per_rad=stiffness)
     algo = make_algo("ode_twin_fit", record_s=6.0)
-    twin, metrics, overlay = algo.fit_twin(fish)
+    twin, metrics, overlay = algo.fit_twin(fish, 0.02)
     assert metrics["omega0_fitted"] == pytest.approx(fin_natural_frequency(fish), rel=0.1)
     assert metrics["lambda_fitted"] == pytest.approx(1.0, abs=0.05)  # the fin link follows the servo at rest
     drag = towed_drag(fish, [0.1, 0.2])["drag_n"].to_numpy()

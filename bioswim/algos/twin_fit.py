@@ -43,7 +43,6 @@ class OdeTwinFit:
         sweep_low_hz: WaveFrequency,
         sweep_high_hz: WaveFrequency,
         sweep_step_hz: Annotated[float, Field(gt=0, le=1)],
-        twin_timestep_s: Annotated[float, Field(gt=0, le=0.1)],
     ) -> None:
         self.amplitudes_deg = amplitudes_deg
         self.fit_frequencies_hz = fit_frequencies_hz
@@ -52,7 +51,6 @@ class OdeTwinFit:
         self.substeps = substeps
         grid = np.arange(sweep_low_hz, sweep_high_hz + sweep_step_hz / 2, sweep_step_hz)
         self.sweep_frequencies_hz = np.round(grid, 6)
-        self.twin_timestep_s = twin_timestep_s
 
     @classmethod
     def check_config(cls, algo: dict[str, Any], robot: dict[str, Any]) -> None:
@@ -64,8 +62,11 @@ class OdeTwinFit:
                 f"algo.sweep_high_hz={algo['sweep_high_hz']:g} must be above algo.sweep_low_hz={algo['sweep_low_hz']:g}"
             )
 
-    def fit_twin(self, fish) -> tuple[Any, Metrics, pd.DataFrame]:
-        """The ODE fish fitted to the MuJoCo fish's recordings, the fitted values as metrics, the first fin trace."""
+    def fit_twin(self, fish, timestep_s: float) -> tuple[Any, Metrics, pd.DataFrame]:
+        """The ODE fish fitted to the MuJoCo fish's recordings, the fitted values as metrics, the first fin trace.
+
+        The twin integrates at timestep_s (the task's control step: one step a command, as the paper's simulator).
+        """
         fin_table, thrust_table = held_body_recordings(
             fish, self.amplitudes_deg, self.fit_frequencies_hz, self.record_s
         )
@@ -82,7 +83,7 @@ class OdeTwinFit:
             mass_kg=surge_mass_kg(fish),
             flow_speed_m_s=-float(fish.model.opt.wind[0]),
             command_limit_deg=math.degrees(fish.command_limit_rad),
-            timestep_s=self.twin_timestep_s,
+            timestep_s=timestep_s,
             integrator="exact",
         )
         metrics = {f"{name}_fitted": fitted["value"] for name, fitted in params.items()}
@@ -98,7 +99,7 @@ class OdeTwinFit:
     def execute(self, task, seed: int, run_dir: Path) -> tuple[Metrics, Tables]:
         """Fit the twin, sweep both fish: the best frequencies, their gap, the fitted values and the sweep table."""
         del seed, run_dir  # the bench, the fits and the waves are deterministic
-        twin, metrics, overlay = self.fit_twin(task.robot)
+        twin, metrics, overlay = self.fit_twin(task.robot, task.control_dt_s)
         frequencies = self.sweep_frequencies_hz
         commands = np.stack([unit_wave("square", f * task.command_times()) for f in frequencies], axis=1)
         points, best = [], {}

@@ -1,5 +1,6 @@
 # Fit the ODE fish (eq. 2-5) to bench recordings of the MuJoCo fish, as seed 001 fitted it to its robot (Fig. 2),
-# then sweep square waves on both fish and compare where each is fastest. No learning.
+# then sweep square waves on both fish and compare where each is fastest. The twin takes one integration step a
+# control step, as the paper's simulator did. No learning.
 _target_: bioswim.algos.twin_fit.OdeTwinFit
 amplitudes_deg: [20.0, 40.0, 50.0]  # servo commands φc of the recordings (paper, Fig. 2b)
 fit_frequencies_hz: [0.2, 0.4, 0.6, 0.8, 1.0, 1.2]  # square-wave frequencies of the recordings (paper: 0.2-1.2 Hz)
@@ -9,4 +10,3 @@ substeps: 4  # integration steps per sampling interval in the fin fit (chosen: a
 sweep_low_hz: 0.5  # lowest frequency of the square-wave sweep on both fish; chosen
 sweep_high_hz: 6.0  # highest; chosen: the MuJoCo sweep's top frequency
 sweep_step_hz: 0.05  # the sweep's spacing; chosen: half the 0.1 Hz the best frequencies are compared at
-twin_timestep_s: 0.02  # the ODE twin's integration step (chosen: the task's control step, as the paper's simulator)

@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from bioswim.cli import main
-from bioswim.entries import make_algo, make_task
+from bioswim.entries import make_algo, make_robot, make_task
 from bioswim.evaluate.open_loop import swim_batch, swim_episode
 from bioswim.records import write_series
 from bioswim.tasks.gait_metrics import fundamental, is_backward_travelling_wave, phase_lags
@@ -67,6 +67,16 @@ def test_a_batch_gives_what_each_episode_gives_alone():
         assert batch_metrics[b] == pytest.approx(alone_metrics, rel=1e-9, abs=1e-12)
         for name, column in alone_series.items():
             np.testing.assert_allclose(batch_series[b][name], column, rtol=1e-9, atol=1e-12)
+
+
+def test_the_same_task_on_another_fish_swims_as_that_fish_built_with_it():
+    fine_fish = make_robot("fish_ode", timestep_s=0.01)
+    moved = task().on_robot(fine_fish)
+    built = make_task("swim_speed", fine_fish, "fish_ode", amplitude_deg=40.0, episode_s=6.0, transient_s=3.0)
+    assert moved.robot is fine_fish and moved.nstep == 2  # the 20-ms control step kept, on the new fish's 10 ms
+    assert moved.settings == built.settings
+    commands = make_algo("waveform", waveform="square", frequency_hz=1.4).normalized_commands(built.command_times())
+    assert swim_episode(moved, commands)[0] == swim_episode(built, commands)[0]
 
 
 def test_waveform_sweep_tables_every_shape_at_every_frequency():

@@ -85,3 +85,12 @@ def test_a_missing_column_is_a_key_error_the_report_calls_inconclusive():
     summary = pd.DataFrame(reference()).drop(columns="wall_s")
     with pytest.raises(KeyError):
         reaches_sooner(summary, "eval_mean_speed", "best_square_speed", {"algo": "crossq"}, {"algo": "droq"}, 0.2)
+
+
+def test_reference_runs_that_end_at_different_points_leave_it_inconclusive():
+    rows = reference()
+    rows = [row for row in rows if not (row["seed"] == 0 and row["env_steps"] == 2000)]  # seed 0 stopped at 1,500
+    fast = curves("crossq", "robot", lambda seed: [1.2] * 4, [50, 100, 150, 200])
+    result = judged(rows, fast)
+    assert result.verdict == "inconclusive"
+    assert "last evaluation point" in result.measured["protocol=robot"]["why"]

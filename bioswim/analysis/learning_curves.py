@@ -109,7 +109,12 @@ def reaches_sooner(
             measured[label] = {"verdict": INCONCLUSIVE, "why": "no finished run of one of the two"}
             verdicts.append(INCONCLUSIVE)
             continue
-        interval = time_fraction_interval(mine, theirs)
+        try:
+            interval = time_fraction_interval(mine, theirs)
+        except ValueError as exc:  # the reference's runs end at different points: no one final score
+            measured[label] = {"verdict": INCONCLUSIVE, "why": str(exc)}
+            verdicts.append(INCONCLUSIVE)
+            continue
         verdict = decide(interval, "<=", fraction)
         measured[label] = {**interval.as_dict(), "verdict": verdict}
         verdicts.append(verdict)

@@ -26,14 +26,14 @@ columns:
 seeds: [0, 1, 2, 3, 4]
 profiles:
   smoke:
-    description: PPO and CrossQ (fish_droq's smoke covers SAC's and DroQ's path), the simulator's protocol, 200 env steps, one seed
+    description: PPO and CrossQ (fish_droq's smoke covers SAC's and DroQ's path), the simulator's protocol, 150 env steps (CrossQ 50 updates), one seed
     seeds: [0]
     sweep:
       algo: [ppo, crossq]
       task: [swim_speed_simulator_rl]
     overrides:
-      algo.total_steps: 200
-      algo.eval_every_steps: 100
+      algo.total_steps: 150
+      algo.eval_every_steps: 75
       evaluate.frequencies_hz: [0.5, 1.4, 3.0]
 claims:
   - id: crossq_time_to_droq

@@ -66,7 +66,7 @@ def fin_natural_frequency(fish) -> float:
 @pytest.mark.parametrize("stiffness", [2.8e-3, 1.0e-2])
 def test_the_twin_fitted_to_the_recordings_finds_the_fins_resonance_and_the_drag(stiffness):
     fish = make_robot("fish_mujoco", tail_stiffness_nm_per_rad=stiffness)
-    algo = make_algo("ode_twin_fit", record_s=6.0)
+    algo = make_algo("ode_twin_fit", record_s=4.0)
     twin, metrics, overlay = algo.fit_twin(fish, 0.02)
     assert metrics["omega0_fitted"] == pytest.approx(fin_natural_frequency(fish), rel=0.1)
     assert metrics["lambda_fitted"] == pytest.approx(1.0, abs=0.05)  # the fin link follows the servo at rest
@@ -80,7 +80,7 @@ def test_the_run_compares_the_two_fishes_best_frequencies():
     fish = make_robot("fish_mujoco")
     task = make_task("swim_speed", robot=fish, robot_entry="fish_mujoco", amplitude_deg=40.0, episode_s=6.0,
                      transient_s=3.0)  # fmt: skip
-    algo = make_algo("ode_twin_fit", record_s=6.0, sweep_low_hz=1.0, sweep_high_hz=2.5, sweep_step_hz=0.5)
+    algo = make_algo("ode_twin_fit", record_s=4.0, sweep_low_hz=1.0, sweep_high_hz=2.5, sweep_step_hz=0.5)
     metrics, tables = algo.execute(task, 0, None)
     sweep = tables["sweep"]
     assert list(sweep["frequency_hz"]) == [1.0, 1.5, 2.0, 2.5] * 2

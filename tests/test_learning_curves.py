@@ -94,3 +94,9 @@ def test_reference_runs_that_end_at_different_points_leave_it_inconclusive():
     result = judged(rows, fast)
     assert result.verdict == "inconclusive"
     assert "last evaluation point" in result.measured["protocol=robot"]["why"]
+
+
+def test_learners_on_different_tasks_are_not_compared():
+    rows = reference("robot") + curves("crossq", "simulator", lambda seed: [0.4] * 4, [5, 10, 15, 20])
+    better = improvement_table(pd.DataFrame(rows), "eval_mean_speed", "best_square_speed", "algo", "protocol")
+    assert set(better.set_index("algo").loc["droq"]) == {"—"}

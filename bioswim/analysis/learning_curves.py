@@ -151,13 +151,14 @@ def improvement_table(
     """P(the row's learner improves on the column's) on final scores, averaged over tasks, with 95% intervals."""
     finals = final_points(scored(summary, score, normalizer))
     names = sorted(finals[learners].unique())
-    by_learner = {name: scores_by_task(finals[finals[learners] == name], tasks) for name in names}
+    by_learner = {name: finals[finals[learners] == name] for name in names}
+    task_sets = {name: set(rows[tasks]) for name, rows in by_learner.items()}
     rows = []
     for x in names:
         row = {learners: x}
         for y in names:
-            if x != y and len(by_learner[x]) == len(by_learner[y]):
-                p = improvement_interval(by_learner[x], by_learner[y])
+            if x != y and task_sets[x] == task_sets[y]:  # compared task by task, so on the same tasks
+                p = improvement_interval(scores_by_task(by_learner[x], tasks), scores_by_task(by_learner[y], tasks))
                 row[y] = f"{p.estimate:.2f} [{p.low:.2f}, {p.high:.2f}]"
             else:
                 row[y] = "—"

@@ -5,7 +5,7 @@
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 2, Fig. 8
 description: Fit the ODE fish to the MuJoCo fish's bench recordings, per fin stiffness, and compare their best frequencies
-runtime: about 3 min (5 runs of 30 s)
+runtime: about 2 minutes (5 runs of 20-30 s)
 robot: fish_mujoco
 task: swim_speed
 algo: ode_twin_fit

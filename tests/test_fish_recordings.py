@@ -73,7 +73,7 @@ def test_the_twin_fitted_to_the_recordings_finds_the_fins_resonance_and_the_drag
     drag = towed_drag(fish, [0.1, 0.2])["drag_n"].to_numpy()
     assert metrics["Cd_fitted"] == pytest.approx((drag[1] - drag[0]) / (0.2**2 - 0.1**2), rel=0.1)
     assert twin.mass_kg == surge_mass_kg(fish)
-    assert list(overlay.columns) == ["t_s", "fin_measured_deg", "fin_fitted_deg"]
+    assert list(overlay) == ["t_s", "command_deg", "fin_measured_deg", "fin_fitted_deg"]
 
 
 def test_the_run_compares_the_two_fishes_best_frequencies():

@@ -8,9 +8,9 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, PositiveFloat
 
-from bioswim.fit.fin import fit_fin
+from bioswim.fit.fin import fin_overlay, fit_fin, fitted_metrics
 from bioswim.fit.synthesize import PAPER_VALUES, synthesize_drag, synthesize_fin, synthesize_thrust
-from bioswim.fit.tables import FinTrace
+from bioswim.fit.tables import traces_of
 from bioswim.fit.thrust_drag import fit_drag, fit_thrust
 from bioswim.quantities import DURATION_MAX_S, AngleSpanOrZero
 
@@ -40,20 +40,12 @@ class FitRecovery:
         del task, run_dir
         rng = np.random.default_rng(seed)
         fin_table = synthesize_fin(self.values, rng, noise_deg=self.noise_deg, duration_s=self.duration_s)
-        traces = [
-            FinTrace(str(run), rows["t"].to_numpy(), np.radians(rows["phi_c_deg"]), np.radians(rows["alpha_deg"]))
-            for run, rows in fin_table.groupby("run", sort=True)
-        ]
+        traces = traces_of(fin_table, sort=True)
         fin = fit_fin(traces, substeps=self.substeps)
         thrust = fit_thrust(synthesize_thrust(fin_table, self.values["Ct"], rng))
         drag = fit_drag(synthesize_drag(self.values["Cd"], rng))
         params = {**fin.params, **thrust.params, **drag.params}
-        metrics: dict[str, float] = {"fin_residual_rms_deg": float(np.degrees(fin.residual_rms))}
+        metrics = {"fin_residual_rms_deg": float(np.degrees(fin.residual_rms)), **fitted_metrics(params)}
         for name, fitted in params.items():
-            metrics[f"{name}_fitted"] = fitted["value"]
-            metrics[f"{name}_stderr"] = fitted["stderr"]
             metrics[f"{name}_error"] = abs(fitted["value"] / self.values[name] - 1.0)
-        first = traces[0]
-        series = {"t_s": first.t, "command_deg": np.degrees(first.command), "fin_measured_deg": np.degrees(first.fin)}
-        series["fin_fitted_deg"] = np.degrees(fin.simulated[0])
-        return metrics, {"metrics": series}
+        return metrics, {"metrics": fin_overlay(traces[0], fin.simulated[0])}

@@ -22,9 +22,9 @@ from bioswim.control.waveform import unit_wave
 from bioswim.entries import make_robot
 from bioswim.errors import ConfigError
 from bioswim.evaluate.open_loop import swim_batch
-from bioswim.fit.fin import ROBOT_KEYS, fit_fin
+from bioswim.fit.fin import ROBOT_KEYS, fin_overlay, fit_fin, fitted_metrics
 from bioswim.fit.recordings import held_body_recordings, surge_mass_kg, towed_drag
-from bioswim.fit.tables import FinTrace
+from bioswim.fit.tables import traces_of
 from bioswim.fit.thrust_drag import fit_drag, fit_thrust
 from bioswim.quantities import DURATION_MAX_S, AngleSpan, SpeedOrZero, WaveFrequency
 
@@ -62,7 +62,7 @@ class OdeTwinFit:
                 f"algo.sweep_high_hz={algo['sweep_high_hz']:g} must be above algo.sweep_low_hz={algo['sweep_low_hz']:g}"
             )
 
-    def fit_twin(self, fish, timestep_s: float) -> tuple[Any, Metrics, pd.DataFrame]:
+    def fit_twin(self, fish, timestep_s: float) -> tuple[Any, Metrics, dict[str, np.ndarray]]:
         """The ODE fish fitted to the MuJoCo fish's recordings, the fitted values as metrics, the first fin trace.
 
         The twin integrates at timestep_s (the task's control step: one step a command, as the paper's simulator).
@@ -70,10 +70,7 @@ class OdeTwinFit:
         fin_table, thrust_table = held_body_recordings(
             fish, self.amplitudes_deg, self.fit_frequencies_hz, self.record_s
         )
-        traces = [
-            FinTrace(run, rows["t"].to_numpy(), np.radians(rows["phi_c_deg"]), np.radians(rows["alpha_deg"]))
-            for run, rows in fin_table.groupby("run", sort=False)
-        ]
+        traces = traces_of(fin_table)
         fin = fit_fin(traces, substeps=self.substeps)
         thrust, drag = fit_thrust(thrust_table), fit_drag(towed_drag(fish, self.tow_speeds_m_s))
         params = {**fin.params, **thrust.params, **drag.params}
@@ -86,15 +83,9 @@ class OdeTwinFit:
             timestep_s=timestep_s,
             integrator="exact",
         )
-        metrics = {f"{name}_fitted": fitted["value"] for name, fitted in params.items()}
-        metrics.update({f"{name}_stderr": fitted["stderr"] for name, fitted in params.items()})
-        metrics["mass_kg"] = twin.mass_kg
+        metrics = {**fitted_metrics(params), "mass_kg": twin.mass_kg}
         metrics["fin_residual_rms_deg"] = math.degrees(fin.residual_rms)
-        first = traces[0]
-        overlay = pd.DataFrame(
-            {"t_s": first.t, "fin_measured_deg": np.degrees(first.fin), "fin_fitted_deg": np.degrees(fin.simulated[0])}
-        )
-        return twin, metrics, overlay
+        return twin, metrics, fin_overlay(traces[0], fin.simulated[0])
 
     def execute(self, task, seed: int, run_dir: Path) -> tuple[Metrics, Tables]:
         """Fit the twin, sweep both fish: the best frequencies, their gap, the fitted values and the sweep table."""
@@ -120,5 +111,5 @@ class OdeTwinFit:
             )
         sweep = pd.concat(points, join="inner", ignore_index=True)
         tables = {"sweep": {name: column.to_numpy() for name, column in sweep.items()}}
-        tables["metrics"] = {name: column.to_numpy() for name, column in overlay.items()}
+        tables["metrics"] = overlay
         return metrics, tables

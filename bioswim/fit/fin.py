@@ -48,6 +48,23 @@ class FitResult:
     observed: dict = field(default_factory=dict)  # what the fitted model shows beside what it was fitted to
 
 
+def fitted_metrics(params: dict[str, dict[str, float | None]]) -> dict[str, float | None]:
+    """A run's metrics of fitted parameters: `<name>_fitted` and `<name>_stderr` of each."""
+    metrics = {f"{name}_fitted": fitted["value"] for name, fitted in params.items()}
+    metrics.update({f"{name}_stderr": fitted["stderr"] for name, fitted in params.items()})
+    return metrics
+
+
+def fin_overlay(trace: FinTrace, fitted: np.ndarray) -> dict[str, np.ndarray]:
+    """A trace's command and fin angle beside the fitted model's fin (deg), for metrics.csv and its figure."""
+    return {
+        "t_s": trace.t,
+        "command_deg": np.degrees(trace.command),
+        "fin_measured_deg": np.degrees(trace.fin),
+        "fin_fitted_deg": np.degrees(fitted),
+    }
+
+
 def uniform_step(trace: FinTrace) -> float:
     """The trace's sampling interval; the samples must be evenly spaced (within 1%)."""
     steps = np.diff(trace.t)

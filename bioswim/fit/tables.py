@@ -56,6 +56,17 @@ def read_table(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
     return table
 
 
+def traces_of(table: pd.DataFrame, sort: bool = False) -> list[FinTrace]:
+    """The fin traces of a checked table with columns run, t (s), phi_c_deg, alpha_deg: one per run.
+
+    In the table's order of runs, or sorted by run id with sort=True.
+    """
+    return [
+        FinTrace(str(run), rows["t"].to_numpy(), np.radians(rows["phi_c_deg"]), np.radians(rows["alpha_deg"]))
+        for run, rows in table.groupby("run", sort=sort)
+    ]
+
+
 def read_fin_traces(path: Path) -> list[FinTrace]:
     """The fin traces of a CSV with columns run, t (s), phi_c_deg, alpha_deg; one trace per run id."""
     table = read_table(path, FIN_COLUMNS)

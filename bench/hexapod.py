@@ -3,11 +3,12 @@
 Targets: env step ≥ 85% of the raw `mujoco.mj_step(model, data, nstep=frame_skip)` rate (issue 7), timed in
 alternating chunks so that both see the same load; PPO with `algo=ppo_hexapod` ≥ 4× the env steps/s of SB3's
 PPO with its defaults (`algo=ppo`: one env, minibatch 64, 10 epochs) on the same flat-ground walk (issue 21),
-both trained in this one process, two runs each in the order A B B A. Before that, the levers one at a time,
-each line's gain over the one before being its share: 16 envs (one policy call for all), minibatches of 512,
-the envs stepped in 2 threads, and reward normalization. Last, the physics ceiling: raw `mj_step` alone, in as
-many threads as ppo_hexapod's env threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1),
-against the defaults' rate. `python bench/hexapod.py ppo` measures only PPO.
+both trained in this one process, four runs each in the order A B B A A B B A. Before that, the levers one at a
+time, each line's gain over the one before being its share: 16 envs (one policy call for all), minibatches of
+512, the envs stepped in 2 threads (the calling one and a worker), Adam fused into one kernel, and reward
+normalization. Last, the physics ceiling: raw `mj_step` alone, in as many threads as ppo_hexapod's env
+threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1), against the defaults' rate.
+`python bench/hexapod.py ppo` measures only PPO.
 """
 
 from __future__ import annotations
@@ -23,12 +24,17 @@ from timing import in_abba_order
 from bioswim.entries import make_algo, make_robot, make_task
 
 CHUNKS, CALLS = 20, 100
+ABBA_ROUNDS = 2  # A B B A twice: one PPO run varies by ±10% here, the machine's own drift
 PPO_STEPS = {"defaults": 16_384, "levers": 49_152}  # env steps each PPO is trained for (about 30 s each here)
 LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=ppo) to algo=ppo_hexapod
     "SB3's defaults (algo=ppo)": ("ppo", {}),
     "+ 16 envs": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256}}),
     "+ minibatch 512": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256, "batch_size": 512}}),
-    "+ 2 env threads": ("ppo_hexapod", {"normalize_rewards": False}),
+    "+ 2 env threads": (
+        "ppo_hexapod",
+        {"normalize_rewards": False, "policy_kwargs": {"optimizer_kwargs": {"fused": False}}},
+    ),
+    "+ fused Adam": ("ppo_hexapod", {"normalize_rewards": False}),
     "+ reward normalization (algo=ppo_hexapod)": ("ppo_hexapod", {}),
 }
 
@@ -102,13 +108,17 @@ def ppo_levers() -> None:
 
 
 def ppo_ratio() -> float:
-    """algo=ppo_hexapod's env steps/s against SB3's defaults', two runs each in the order A B B A; the defaults'."""
+    """algo=ppo_hexapod's env steps/s against SB3's defaults', in the order A B B A twice; the defaults' mean."""
     defaults, ours = in_abba_order(
-        lambda: ppo_rate("ppo", {}, PPO_STEPS["defaults"]), lambda: ppo_rate("ppo_hexapod", {}, PPO_STEPS["levers"])
+        lambda: ppo_rate("ppo", {}, PPO_STEPS["defaults"]),
+        lambda: ppo_rate("ppo_hexapod", {}, PPO_STEPS["levers"]),
+        rounds=ABBA_ROUNDS,
     )
-    print(f"PPO SB3's defaults {sum(defaults) / 2:.0f}, algo=ppo_hexapod {sum(ours) / 2:.0f} env steps/s (two runs "
-          f"each, A B B A): ×{sum(ours) / sum(defaults):.2f}  (target ≥ 4; ≥ 4,000 env steps/s)")  # fmt: skip
-    return sum(defaults) / 2
+    print(f"PPO SB3's defaults {np.mean(defaults):.0f}, algo=ppo_hexapod {np.mean(ours):.0f} env steps/s "
+          f"({len(ours)} runs each, A B B A × {ABBA_ROUNDS}; runs {min(defaults):.0f}–{max(defaults):.0f} and "
+          f"{min(ours):.0f}–{max(ours):.0f}): ×{sum(ours) / sum(defaults):.2f}  "
+          "(target ≥ 4; ≥ 4,000 env steps/s)")  # fmt: skip
+    return float(np.mean(defaults))
 
 
 def main() -> None:

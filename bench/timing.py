@@ -5,11 +5,13 @@ from __future__ import annotations
 import time
 
 
-def in_abba_order(first, second) -> tuple[list[float], list[float]]:
-    """Two calls of each of two measurements, in the order A B B A, so that a drift of the machine cancels."""
-    a, b = [first()], [second()]
-    b.append(second())
-    a.append(first())
+def in_abba_order(first, second, rounds: int = 1) -> tuple[list[float], list[float]]:
+    """Calls of two measurements in the order A B B A, `rounds` times, so that a drift of the machine cancels."""
+    a, b = [], []
+    for _ in range(rounds):
+        a.append(first())
+        b.extend((second(), second()))
+        a.append(first())
     return a, b
 
 

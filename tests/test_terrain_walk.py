@@ -20,9 +20,24 @@ def test_the_env_follows_gymnasiums_api():
 def test_observation_holds_pose_joints_and_contacts():
     env = walk()
     observation, _ = env.reset(seed=0)
+    for _ in range(30):  # until it stands on some feet
+        observation, *_ = env.step(np.zeros(18, dtype=np.float32))
+    robot = env.robot
     assert observation.shape == (3 + 4 + 18 + 6,)
-    np.testing.assert_allclose(observation[:3], env.robot.body_position(), atol=1e-6)
-    np.testing.assert_allclose(observation[7:25], env.robot.joint_angles(), atol=1e-6)
+    readouts = [robot.body_position(), robot.body_quaternion(), robot.joint_angles(), robot.foot_contacts()]
+    np.testing.assert_array_equal(observation, np.concatenate(readouts).astype(np.float32))
+    assert 0 < observation[25:].sum() <= 6
+
+
+def test_an_action_past_its_range_commands_the_servos_limit():
+    """Actions are clipped to ±1 of the joints' speed limit."""
+    env = walk()
+    env.reset(seed=0)
+    action = np.array([5.0, -5.0, 1.0, -1.0, 0.5, -0.25] * 3, dtype=np.float32)
+    env.step(action)
+    limit = env.robot.max_joint_speed_rad_s
+    np.testing.assert_allclose(env.robot.data.ctrl, np.clip(action, -1.0, 1.0).astype(np.float64) * limit, rtol=1e-6)
+    assert np.abs(env.robot.data.ctrl).max() == limit
 
 
 def test_reward_is_progress_plus_the_leg_count_term():

@@ -1,4 +1,4 @@
-"""ThreadedVecEnv: SB3's DummyVecEnv stepped in threads gives DummyVecEnv's transitions, resets included."""
+"""ppo_hexapod's speed levers: ThreadedVecEnv gives DummyVecEnv's transitions (resets included); fused Adam SB3's."""
 
 import copy
 
@@ -7,7 +7,7 @@ import pytest
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv
 
-from bioswim.entries import make_robot, make_task
+from bioswim.entries import make_algo, make_robot, make_task
 from bioswim.learn.threaded_vec_env import ThreadedVecEnv
 
 
@@ -62,3 +62,27 @@ def test_an_env_error_reaches_the_caller():
 def test_threads_must_be_positive():
     with pytest.raises(ValueError, match="threads"):
         ThreadedVecEnv(copies(1), 0)
+
+
+def test_ppo_hexapods_fused_adam_takes_the_steps_of_sb3s_adam():
+    """algo=ppo_hexapod's Adam runs fused (one kernel a step): the same update as SB3's default, to rounding."""
+    import torch
+
+    model = make_algo("ppo_hexapod", profile="smoke").build(make_task("terrain_walk", make_robot("hexapod")), seed=0)
+    assert model.policy.optimizer.defaults["fused"]
+    model.get_env().close()
+    torch.manual_seed(0)
+    start = [torch.randn(64, 31), torch.randn(64)]
+    grads = [[torch.randn_like(p) for p in start] for _ in range(20)]
+    finals = []
+    for fused in (False, True):
+        params = [torch.nn.Parameter(p.clone()) for p in start]
+        optimizer = torch.optim.Adam(params, lr=3e-4, eps=1e-5, fused=fused)  # SB3's PPO: eps 1e-5
+        for step in grads:
+            for param, grad in zip(params, step, strict=True):
+                param.grad = grad.clone()
+            optimizer.step()
+        finals.append([p.detach() for p in params])
+    for plain, fused in zip(*finals, strict=True):
+        torch.testing.assert_close(fused, plain, rtol=1e-6, atol=1e-7)
+    assert all((final - first).abs().mean() > 1e-4 for final, first in zip(finals[1], start, strict=True))  # it moved

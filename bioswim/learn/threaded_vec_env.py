@@ -1,8 +1,9 @@
 """SB3's DummyVecEnv with its envs stepped in threads: for MuJoCo tasks, whose `mj_step` releases the GIL.
 
 Each thread steps its own slice of the envs (env i in slice i mod threads), so an env is only ever touched by
-one thread and its buffer slots by that thread alone. The Python around each `mj_step` still takes turns on the
-GIL; the physics runs in parallel. With one thread it is DummyVecEnv, step for step. The infos are handed on as
+one thread and its buffer slots by that thread alone; the calling thread steps the first slice itself, `threads − 1`
+workers the others, so no thread only waits. The Python around each `mj_step` still takes turns on the GIL; the
+physics runs in parallel. With one thread it is DummyVecEnv, step for step. The infos are handed on as
 one-level copies, not DummyVecEnv's deep copy: each env step makes a fresh info dict (and a fresh terminal
 observation), so copying the dicts is enough to keep a later step's writes out of an earlier step's infos.
 """
@@ -24,15 +25,17 @@ class ThreadedVecEnv(DummyVecEnv):
             raise ValueError(f"threads must be ≥ 1, got {threads}")
         self.threads = min(threads, self.num_envs)
         self._slices = [range(start, self.num_envs, self.threads) for start in range(self.threads)]
-        self._pool = ThreadPoolExecutor(self.threads, thread_name_prefix="bioswim-env") if self.threads > 1 else None
+        workers = self.threads - 1
+        self._pool = ThreadPoolExecutor(workers, thread_name_prefix="bioswim-env") if workers else None
 
     def step_wait(self):
         """Step every env once on its action (resetting those whose episode ended), as DummyVecEnv does."""
-        if self._pool is None:
+        others = [self._pool.submit(self._step_slice, indices) for indices in self._slices[1:]] if self._pool else []
+        try:
             self._step_slice(self._slices[0])
-        else:
-            for done in [self._pool.submit(self._step_slice, indices) for indices in self._slices]:
-                done.result()  # re-raises an env's exception here
+        finally:
+            for done in others:
+                done.result()  # waits for every worker (so none still writes), re-raising an env's exception here
         return (
             self._obs_from_buf(),
             np.copy(self.buf_rews),

@@ -126,6 +126,8 @@ class Hexapod(BindsViews):
         self._bind_indices()
         self.feet_half_m, self.standing_height_m = self._standing_readouts(foot_radius_m)
         self.footprint_half_m = self.feet_half_m + cell_m
+        edge = np.array([arena_length_m / 2, arena_width_m / 2]) - self.footprint_half_m
+        self._centre_edge_m = tuple(edge.tolist())  # how far the body's centre may go from the middle (x, y)
         self.relief_window = tuple(int(n) for n in np.round(2 * self.feet_half_m[::-1] / cell_m) + 1)
         self.set_terrain(terrain_roughness_h, terrain_seed)
         self.reset()
@@ -218,6 +220,12 @@ class Hexapod(BindsViews):
 
     # --- readouts ------------------------------------------------------------------------------------------------
 
+    def configuration(self) -> np.ndarray:
+        """Body position (m), orientation quaternion and the 18 joint angles (rad): a read-only view of qpos."""
+        view = self._qpos.view()
+        view.flags.writeable = False
+        return view
+
     def body_position(self) -> np.ndarray:
         """World position (x, y, z) of the body's centre (m)."""
         return self._qpos[0:3].copy()
@@ -252,8 +260,9 @@ class Hexapod(BindsViews):
 
     def is_off_field(self) -> bool:
         """Whether the body's centre is within a footprint of the field's edge, where the ground ends."""
-        (x, y), (hx, hy) = self._qpos[0:2], self.footprint_half_m
-        return bool(abs(x) > self.arena_length_m / 2 - hx or abs(y) > self.arena_width_m / 2 - hy)
+        x, y = self._qpos[0:2].tolist()
+        x_edge, y_edge = self._centre_edge_m
+        return abs(x) > x_edge or abs(y) > y_edge
 
     def forward_distance(self) -> float:
         """Distance the body's centre moved along world x since reset (m)."""

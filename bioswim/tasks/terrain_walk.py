@@ -68,7 +68,7 @@ class TerrainWalk(gym.Env):
     def step(self, action):
         """Hold the joint velocities for one control step; reward: progress along x plus the leg-count term."""
         robot = self.robot
-        np.multiply(np.clip(action, -1.0, 1.0), robot.max_joint_speed_rad_s, out=self._command)
+        np.multiply(action, robot.max_joint_speed_rad_s, out=self._command)  # robot.step clips it: action ±1 at most
         robot.step(self._command, self.nstep)
         observation = self._observation()
         x = float(observation[0])
@@ -87,11 +87,9 @@ class TerrainWalk(gym.Env):
 
     def _observation(self) -> np.ndarray:
         robot, out = self.robot, np.empty(self.observation_space.shape, dtype=np.float32)
-        joints = robot.joint_count
-        out[0:3] = robot.body_position()
-        out[3:7] = robot.body_quaternion()
-        out[7 : 7 + joints] = robot.joint_angles()
-        out[7 + joints :] = robot.foot_contacts()
+        configuration = robot.configuration()
+        out[: configuration.size] = configuration
+        out[configuration.size :] = robot.foot_contacts()
         return out
 
     def episode_record(self):

@@ -14,6 +14,8 @@ normalize_observations: false  # chosen, not the zoo's true: statistics fitted o
 normalize_rewards: true  # VecNormalize on rewards (zoo: normalize: true)
 policy_kwargs:
   log_std_init: 0.0  # the actions' first standard deviation e^0 = 1 of their range: SB3's default (zoo: −1)
+  optimizer_kwargs:
+    fused: true  # Adam in one kernel a step: the same update, rounded differently; chosen, for speed
 hyperparameters:
   learning_rate: 3.0e-4  # Adam step size (SB3's default; the zoo's 3e-5 goes with its 128-sample minibatches)
   n_steps: 256  # env steps per env before each update: 4,096 a rollout; chosen (zoo: 512)

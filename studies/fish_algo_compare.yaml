@@ -7,7 +7,7 @@
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 10
 description: PPO, SAC, DroQ and CrossQ on the fish in both RL protocols, against env steps and wall-clock
-runtime: about 4 hours two at a time (DroQ and SAC 15-30 minutes a run, CrossQ a few, PPO one)
+runtime: about 10 hours one at a time, 5-6 two at a time (SAC 21 minutes a run alone, DroQ 15-30, CrossQ about 12, PPO 1-2)
 robot: fish_ode
 task: swim_speed_simulator_rl
 algo: droq

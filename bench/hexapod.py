@@ -25,7 +25,7 @@ from bioswim.entries import make_algo, make_robot, make_task
 
 CHUNKS, CALLS = 20, 100
 ABBA_ROUNDS = 2  # A B B A twice: one PPO run varies by ±10% here, the machine's own drift
-PPO_STEPS = {"defaults": 16_384, "levers": 49_152}  # env steps each PPO is trained for (about 30 s each here)
+PPO_STEPS = {"defaults": 16_384, "levers": 49_152}  # env steps each PPO is trained for (15-20 s each here)
 LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=ppo) to algo=ppo_hexapod
     "SB3's defaults (algo=ppo)": ("ppo", {}),
     "+ 16 envs": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256}}),

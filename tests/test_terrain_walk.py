@@ -1,5 +1,7 @@
 """The hexapod's terrain walk (seed 002): spec conformance, the reward, the cross-evaluation."""
 
+import copy
+
 import mujoco
 import numpy as np
 import pytest
@@ -73,3 +75,14 @@ def test_a_walk_ends_at_the_fields_edge_before_it_falls_off():
     mujoco.mj_forward(robot.model, robot.data)
     _, _, terminated, truncated, _ = task.step(np.zeros(robot.joint_count, dtype=np.float32))
     assert robot.is_off_field() and terminated and not truncated
+
+
+def test_a_copys_configuration_reads_its_own_qpos_and_cannot_write_it():
+    original = walk()
+    original.reset(seed=0)
+    duplicate = copy.deepcopy(original)
+    duplicate.step(np.ones(18, dtype=np.float32))
+    for env in (original, duplicate):
+        configuration = env.robot.configuration()
+        assert np.shares_memory(configuration, env.robot.data.qpos) and not configuration.flags.writeable
+    assert not np.array_equal(original.robot.configuration(), duplicate.robot.configuration())

@@ -153,12 +153,13 @@ def improvement_table(
     names = sorted(finals[learners].unique())
     by_learner = {name: finals[finals[learners] == name] for name in names}
     task_sets = {name: set(rows[tasks]) for name, rows in by_learner.items()}
+    scores = {name: scores_by_task(rows, tasks) for name, rows in by_learner.items()}
     rows = []
     for x in names:
         row = {learners: x}
         for y in names:
             if x != y and task_sets[x] == task_sets[y]:  # compared task by task, so on the same tasks
-                p = improvement_interval(scores_by_task(by_learner[x], tasks), scores_by_task(by_learner[y], tasks))
+                p = improvement_interval(scores[x], scores[y])
                 row[y] = f"{p.estimate:.2f} [{p.low:.2f}, {p.high:.2f}]"
             else:
                 row[y] = "—"

@@ -49,7 +49,7 @@ from bioswim.robots.terrain import fill_hfield, rugged_heights
 class Hexapod(BindsViews):
     """The amphibious hexapod on land: box body, six coxa-femur-tibia legs on velocity servos, an hfield (seed 002)."""
 
-    NOT_COPIED = ("_ctrl", "_qpos", "_qvel", "_touch", "_body_xmat")
+    NOT_COPIED = ("_ctrl", "_qpos", "_qvel", "_touch", "_body_xmat", "_configuration")
 
     JOINTS = JOINTS
     LEGS = tuple(leg for leg, *_ in LEGS)
@@ -195,6 +195,8 @@ class Hexapod(BindsViews):
         self._ctrl, self._qpos, self._qvel = d.ctrl, d.qpos, d.qvel
         self._touch = d.sensordata[: len(LEGS)]
         self._body_xmat = d.xmat[self._body]
+        self._configuration = d.qpos.view()  # qpos, read-only: what configuration() hands out
+        self._configuration.flags.writeable = False
 
     def reset(self, rng: np.random.Generator | None = None) -> None:
         """Fill the hfield with the terrain, spawn the robot standing, level, at rest above the start; no randomness."""
@@ -222,9 +224,7 @@ class Hexapod(BindsViews):
 
     def configuration(self) -> np.ndarray:
         """Body position (m), orientation quaternion and the 18 joint angles (rad): a read-only view of qpos."""
-        view = self._qpos.view()
-        view.flags.writeable = False
-        return view
+        return self._configuration
 
     def body_position(self) -> np.ndarray:
         """World position (x, y, z) of the body's centre (m)."""

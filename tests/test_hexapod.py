@@ -38,7 +38,9 @@ def test_model(robot):
     assert robot.timestep_s == m.opt.timestep == 0.005
     assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     assert np.all(m.actuator_biastype == mujoco.mjtBias.mjBIAS_AFFINE)  # velocity servos: −kv·q̇ bias
-    assert np.all(m.actuator_gainprm[:, 0] == -m.actuator_biasprm[:, 2])
+    back_emf = 2.0 / math.radians(300.0)  # stall torque / no-load speed
+    np.testing.assert_allclose(m.dof_damping[6:], back_emf)
+    np.testing.assert_allclose(m.actuator_gainprm[:, 0], back_emf - m.actuator_biasprm[:, 2])  # kv + the feed-forward
     assert np.all(m.jnt_limited[1:])
     assert robot.standing_height_m == pytest.approx(0.1, abs=1e-9)  # read off the model: the config's H
     print(f"\nbody mass {m.body_subtreemass[1]:.3f} kg, H = {robot.standing_height_m} m")
@@ -112,6 +114,20 @@ def test_driving_femurs_and_tibias_moves_them(robot):
         others = np.ones(18, dtype=bool)
         others[driven] = False
         assert np.abs(moved[others]).max() < 0.02
+
+
+@pytest.mark.parametrize("speed_fraction", [-0.5, 0.0, 0.25, 0.5, 0.75, 1.0])
+def test_servos_follow_a_dc_motors_torque_speed_line(robot, speed_fraction):
+    """At full command a joint turning at ω gets stall · (1 − ω / no-load speed): 0 at no-load speed, 1.5× braking."""
+    bot = copy.deepcopy(robot)
+    bot.reset()
+    no_load = bot.max_joint_speed_rad_s
+    bot.data.qvel[6:] = speed_fraction * no_load
+    bot.data.ctrl[:] = no_load
+    mujoco.mj_forward(bot.model, bot.data)
+    torque = bot.data.qfrc_actuator[6:] + bot.data.qfrc_damper[6:]
+    np.testing.assert_allclose(torque, 2.0 * (1.0 - speed_fraction), atol=1e-9)
+    assert np.all(torque * bot.data.qvel[6:] <= 2.0 * no_load / 4 + 1e-9)  # the motor's peak power, at half speed
 
 
 def test_commands_are_clipped_to_the_servo_speed(robot):

@@ -123,13 +123,21 @@ def add_leg(spec: mujoco.MjSpec, body: mujoco.MjsBody, leg: tuple, dims: dict, r
 
 
 def add_servos(spec: mujoco.MjSpec, dims: dict, ranges_rad: dict, max_speed_rad_s: float) -> np.ndarray:
-    """A velocity servo on each of the 18 joints (kv, stall torque, speed limit): the joints' limits (rad)."""
+    """A DC-motor velocity servo on each of the 18 joints (kv, stall torque, no-load speed): the joints' limits (rad).
+
+    The motor's back-EMF is a joint damping of stall torque / no-load speed, and the servo feeds its command
+    forward through it, so the joint torque is clip(kv·(ω* − ω) + d·ω*, ±stall) − d·ω: a free joint runs at its
+    command, and at speed ω the servo drives with at most stall · (1 − ω / no-load speed).
+    """
     limits = np.empty((len(JOINTS), 2))
-    force = dims["servo_force_limit_nm"]
+    force, kv = dims["servo_force_limit_nm"], dims["servo_kv_nms_per_rad"]
+    back_emf = force / max_speed_rad_s
     for i, name in enumerate(JOINTS):
         limits[i] = ranges_rad[name.split("_")[1]]
+        spec.joint(name).damping = [back_emf, 0.0, 0.0]
         servo = spec.add_actuator(name=name, target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        servo.set_to_velocity(kv=dims["servo_kv_nms_per_rad"])
+        servo.set_to_velocity(kv=kv)
+        servo.gainprm[0] = kv + back_emf  # the command fed forward through the back-EMF
         servo.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
         servo.ctrlrange = [-max_speed_rad_s, max_speed_rad_s]
         servo.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE

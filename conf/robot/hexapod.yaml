@@ -16,8 +16,8 @@ femur_mass_kg: 0.08  # each femur link with its tibia servo; chosen
 tibia_mass_kg: 0.05  # each tibia link with its foot; chosen (the body gets the rest of mass_kg)
 standing_height_m: 0.1  # H: the body centre's height above flat ground standing (sets the femur's lift); chosen
 servo_kv_nms_per_rad: 20.0  # velocity servos' gain (torque per rad/s of speed error); chosen (≈ 1°/s sag standing)
-servo_force_limit_nm: 2.0  # servo stall torque (≈ 20 kg·cm hobby servo); chosen
-max_joint_speed_deg_s: 300.0  # the commanded joint speed's bound, the action's range (≈ 0.2 s / 60°); chosen
+servo_force_limit_nm: 2.0  # servo stall torque (≈ 20 kg·cm hobby servo); chosen; with the no-load speed, the back-EMF (physics)
+max_joint_speed_deg_s: 300.0  # the commanded joint speed's bound, the action's range, the motors' no-load speed (≈ 0.2 s / 60°); chosen
 servo_armature_kg_m2: 0.01  # the gear train's reflected rotor inertia per joint (≈ 1e-7 kg·m² × 300²); chosen (0.002 chattered at the torque limit)
 coxa_min_deg: -45.0  # coxa yaw range (clockwise seen from above); chosen
 coxa_max_deg: 45.0  # coxa yaw range (counter-clockwise); chosen

@@ -121,6 +121,7 @@ def execute_run(cfg: DictConfig) -> str:
         resumed_at = start_afresh(run_dir, config_text)
         if resumed_at is not None:
             record["resumed_at_env_steps"] = resumed_at
+            started -= checkpoint.wall_seconds(run_dir)  # wall_s: the earlier attempts' seconds up to it too
         write_atomic(run_dir / CONFIG, config_text)
         write_atomic(run_dir / COMMAND, run_command(run_dir) + "\n")
         record["params"] = job_params(cfg)

@@ -143,12 +143,14 @@ def test_a_killed_study_run_resumes_from_its_checkpoint(tmp_path):
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
     assert manifests, "no checkpoint before the kill"
+    seconds_before = json.loads(manifests[0].read_text())["wall_s"]
     rerun = subprocess.run(command, env=environment, capture_output=True, text=True, timeout=600)
     assert rerun.returncode == 0, rerun.stderr
     assert "resumes from its checkpoint" in rerun.stderr
     run = manifests[0].parent.parent
     result = json.loads((run / "result.json").read_text())
     assert result["status"] == "ok" and result["resumed_at_env_steps"] == 128
+    assert result["wall_s"] > seconds_before > 0  # the run's seconds, the killed attempt's up to its checkpoint too
     assert not (run / FOLDER).exists()
 
 

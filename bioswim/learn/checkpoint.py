@@ -14,6 +14,7 @@ import os
 import pickle
 import random
 import shutil
+import time
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +58,7 @@ class Checkpoint:
         self.run_dir = Path(run_dir)
         self.folder = self.run_dir / FOLDER
         self.manifest: dict[str, Any] = self._read_manifest()
+        self._started = time.perf_counter() - self.manifest.get("wall_s", 0.0)  # the seconds of earlier attempts
         self._rows_saved = self.manifest.get("buffer_rows", 0)
         self._full_saved = self.manifest.get("buffer_full", False)
 
@@ -94,6 +96,7 @@ class Checkpoint:
             "buffer_rows": self._rows_saved,
             "buffer_full": self._full_saved,
             "run_files": copies,
+            "wall_s": time.perf_counter() - self._started,
         }
         write_bytes_atomic(self.folder / MANIFEST, json.dumps(self.manifest, indent=1).encode())
         if config.is_file():
@@ -165,6 +168,11 @@ def matches(run_dir: Path, config_text: str) -> bool:
     folder = Path(run_dir) / FOLDER
     copy = folder / CONFIG
     return (folder / MANIFEST).is_file() and copy.is_file() and copy.read_text() == config_text
+
+
+def wall_seconds(run_dir: Path) -> float:
+    """The seconds the learner of a run folder's checkpoint had spent by then, its earlier attempts included."""
+    return float(json.loads((Path(run_dir) / FOLDER / MANIFEST).read_text()).get("wall_s", 0.0))
 
 
 def env_steps(run_dir: Path) -> int:

@@ -6,14 +6,14 @@
 paper: 002_c1c7387fa6a9a991.txt
 figure: Table 1
 description: PPO gaits on four terrains and the policy × terrain distance table
-runtime: 12 runs of 1M env steps, one at a time (each steps 16 envs in 2 threads), 8-16 minutes a run here (1.6 hours beside other work)
+runtime: 12 runs of 1M env steps, one at a time (each steps 16 envs in 2 threads), 5-10 minutes a run here (about 1.5 hours)
 robot: hexapod
 task: terrain_walk
 algo: ppo_hexapod
 evaluate: terrains
 summary_rows: cross_eval
 overrides:
-  algo.total_steps: 1000000  # chosen: the paper gives no budget; the order at which π_flat nears its 6.75 m here
+  algo.total_steps: 1000000  # chosen: the paper gives no budget; what 12 runs allow in 3 hours here
   algo.eval_every_steps: 50000  # evaluate the deterministic policy every this many env steps
 sweep:
   robot: [hexapod, hexapod_rugged_0_5h, hexapod_rugged_1h, hexapod_rugged_1_5h]

@@ -81,7 +81,7 @@ figures:
     plot: {_target_: bioswim.analysis.plots.learning_curve, by: [train_roughness_h]}
 tables:
   - _target_: bioswim.analysis.tables.cross_table_with_paper
-    title: Mean distance (m) ± std over terrain seeds, rows the terrain walked, columns the policy's terrain, the paper's value beside each
+    title: Mean distance (m) ± std over the cell's walks (training seeds × terrain seeds), rows the terrain walked, columns the policy's terrain, the paper's value beside each
     value: distance_m
     trained: train_roughness_h
     evaluated: eval_roughness_h

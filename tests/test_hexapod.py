@@ -130,6 +130,26 @@ def test_servos_follow_a_dc_motors_torque_speed_line(robot, speed_fraction):
     assert np.all(torque * bot.data.qvel[6:] <= 2.0 * no_load / 4 + 1e-9)  # the motor's peak power, at half speed
 
 
+def test_a_free_coxa_spins_up_with_the_motors_time_constant(robot):
+    """In the air, coxas at full command: ω = ω₀(1 − e^(−t/T)), T = J ω₀ / stall, J at least the armature's."""
+    bot = copy.deepcopy(robot)
+    bot.reset()
+    bot.data.qpos[2] += 1.0  # in the air, falling freely: no load on the yaw joints but their inertia
+    coxas = [i for i, name in enumerate(JOINTS) if name.endswith("coxa")]
+    command = np.zeros(18)
+    command[coxas] = bot.max_joint_speed_rad_s
+    constants = []
+    for k in range(1, 5):  # every 25 ms up to 0.1 s, well inside the coxa's ±45°
+        bot.step(command, nstep=5)
+        fraction = bot.data.qvel[6:][coxas] / bot.max_joint_speed_rad_s
+        assert np.all(fraction < 1.0)
+        constants.append(0.025 * k / -np.log(1.0 - fraction))
+    constants = np.array(constants)
+    np.testing.assert_allclose(constants / constants[0], np.ones_like(constants), rtol=0.05)  # one exponential
+    armature_only = 0.01 * bot.max_joint_speed_rad_s / 2.0
+    assert np.all((armature_only < constants) & (constants < 1.5 * armature_only))
+
+
 def test_commands_are_clipped_to_the_servo_speed(robot):
     bot = copy.deepcopy(robot)
     bot.reset()

@@ -57,14 +57,10 @@ class Checkpoint:
     def __init__(self, run_dir: Path) -> None:
         self.run_dir = Path(run_dir)
         self.folder = self.run_dir / FOLDER
-        self.manifest: dict[str, Any] = self._read_manifest()
+        self.manifest: dict[str, Any] = manifest_of(self.run_dir)
         self._started = time.perf_counter() - self.manifest.get("wall_s", 0.0)  # the seconds of earlier attempts
         self._rows_saved = self.manifest.get("buffer_rows", 0)
         self._full_saved = self.manifest.get("buffer_full", False)
-
-    def _read_manifest(self) -> dict[str, Any]:
-        path = self.folder / MANIFEST
-        return json.loads(path.read_text()) if path.is_file() else {}
 
     def exists(self) -> bool:
         """Whether a complete checkpoint is there."""
@@ -170,14 +166,20 @@ def matches(run_dir: Path, config_text: str) -> bool:
     return (folder / MANIFEST).is_file() and copy.is_file() and copy.read_text() == config_text
 
 
+def manifest_of(run_dir: Path) -> dict[str, Any]:
+    """The manifest of the run folder's complete checkpoint, or {} where it has none."""
+    path = Path(run_dir) / FOLDER / MANIFEST
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
 def wall_seconds(run_dir: Path) -> float:
     """The seconds the learner of a run folder's checkpoint had spent by then, its earlier attempts included."""
-    return float(json.loads((Path(run_dir) / FOLDER / MANIFEST).read_text()).get("wall_s", 0.0))
+    return float(manifest_of(run_dir).get("wall_s", 0.0))
 
 
 def env_steps(run_dir: Path) -> int:
     """The env steps of the run folder's checkpoint."""
-    return int(json.loads((Path(run_dir) / FOLDER / MANIFEST).read_text())["env_steps"])
+    return int(manifest_of(run_dir)["env_steps"])
 
 
 def counters_of(model) -> dict[str, Any]:

@@ -149,12 +149,18 @@ class SeparateCriticsPolicy(SACPolicy):
 
 
 def droq_updates(env, updates: int = 400) -> None:
-    """DroQ's updates per second against the separate critics and SB3's SAC.train, on the same filled buffer."""
+    """DroQ's updates per second against the separate critics and SB3's SAC.train, on the same filled buffer.
+
+    Then with DroQ's reference schedule (the actor and α once every 20 critic updates, `policy_delay=20`): not
+    the same update, so apart from the ratio of the unchanged one.
+    """
     settings = {"seed": 0, "device": "cpu", "gradient_steps": 20, "learning_starts": 100, "batch_size": 256}
+    droq_kwargs = {"policy_kwargs": {"dropout_rate": 0.05}, **settings}
     models = {
         "before (separate critics, SB3's SAC.train)": SAC(SeparateCriticsPolicy, env, **settings),
-        "now (stacked critics, fused Adam, bioswim's DroQ.train)": DroQ(
-            "MlpPolicy", env, policy_kwargs={"dropout_rate": 0.05}, **settings
+        "now (stacked critics, fused Adam, bioswim's DroQ.train)": DroQ("MlpPolicy", env, **droq_kwargs),
+        "now, the actor once every 20 updates (policy_delay=20)": DroQ(
+            "MlpPolicy", env, policy_delay=20, **droq_kwargs
         ),
     }
     for model in models.values():
@@ -163,10 +169,13 @@ def droq_updates(env, updates: int = 400) -> None:
     def update_rate(model) -> float:
         return rate(lambda: model.train(updates, 256), updates)
 
-    before, now = in_abba_order(*(lambda model=model: update_rate(model) for model in models.values()))
-    for name, rates in zip(models, (before, now), strict=True):
-        print(f"DroQ, {name}: {sum(rates) / 2:6.1f} updates/s (two runs)")
-    print(f"  ratio {sum(now) / sum(before):.2f} (target ≥ 2)")
+    timed = [lambda model=model: update_rate(model) for model in models.values()]
+    before, now = in_abba_order(*timed[:2])
+    before_again, delayed = in_abba_order(timed[0], timed[2])
+    for name, rates in zip(models, (before + before_again, now, delayed), strict=True):
+        print(f"DroQ, {name}: {np.mean(rates):6.1f} updates/s ({len(rates)} runs)")
+    print(f"  ratio {sum(now) / sum(before):.2f} (target ≥ 2, the same update); "
+          f"with policy_delay=20 {sum(delayed) / sum(before_again):.2f}")  # fmt: skip
 
 
 if __name__ == "__main__":

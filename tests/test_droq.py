@@ -141,6 +141,49 @@ def test_an_update_is_sb3_sac_s_update_loss_for_loss():
     torch.testing.assert_close(ours.actor(probe[0], deterministic=True), sac.actor(probe[0], deterministic=True))
 
 
+def parameters_of(module: nn.Module) -> list[torch.Tensor]:
+    return [p.detach().clone() for p in module.parameters()]
+
+
+def changed(before: list[torch.Tensor], module: nn.Module) -> bool:
+    return not all(torch.equal(a, b) for a, b in zip(before, parameters_of(module), strict=True))
+
+
+def adam_steps(optimizer: torch.optim.Optimizer) -> int:
+    return int(optimizer.state[optimizer.param_groups[0]["params"][0]]["step"].item())
+
+
+def test_a_policy_delay_updates_the_actor_and_its_coefficient_once_every_delay_critic_updates():
+    """REDQ's and DroQ's schedule: many critic updates, then one of the actor and α, after the delay's last."""
+    model = droq(learning_starts=0, batch_size=8, policy_delay=5)
+    model.learn(total_timesteps=20)  # fills the buffer
+    model.set_logger(configure(None, []))
+    model._n_updates = 0
+    actor, critic, coefficient = parameters_of(model.actor), parameters_of(model.critic), model.log_ent_coef.item()
+    model.train(gradient_steps=4, batch_size=8)
+    assert changed(critic, model.critic)
+    assert not changed(actor, model.actor) and model.log_ent_coef.item() == coefficient
+    assert np.isnan(model.logger.name_to_value["train/actor_loss"])
+    model.train(gradient_steps=1, batch_size=8)  # the fifth update
+    assert changed(actor, model.actor) and model.log_ent_coef.item() != coefficient
+    assert np.isfinite(model.logger.name_to_value["train/actor_loss"])
+    before = adam_steps(model.actor.optimizer), adam_steps(model.critic.optimizer)
+    model.train(gradient_steps=20, batch_size=8)
+    assert adam_steps(model.actor.optimizer) - before[0] == 4
+    assert adam_steps(model.critic.optimizer) - before[1] == 20
+
+
+@pytest.mark.parametrize("key", ["policy_delay", "updates_per_env_step"])
+@pytest.mark.parametrize("value", [0, -3, 2.5])
+def test_a_delay_or_ratio_below_one_or_not_an_integer_is_refused_naming_the_key(key, value):
+    from bioswim.algos.sb3 import SB3Learner
+    from bioswim.errors import ConfigError
+
+    algo = {"algorithm": "bioswim.learn.droq.DroQ", "hyperparameters": {key: value}}
+    with pytest.raises(ConfigError, match=rf"algo\.hyperparameters\.{key}={value}"):
+        SB3Learner.check_config(algo, {})
+
+
 def test_target_critics_use_dropout_while_training_as_droq_does():
     model = droq(learning_starts=0)
     model.learn(total_timesteps=70)  # fills the buffer; SAC's train() puts the policy in training mode

@@ -1,18 +1,19 @@
 """DroQ (Hiraoka et al., 2022): SAC whose critics have dropout and layer norm, updated many times per env step.
 
-Written in SB3's style, so that `DroQ("MlpPolicy", env, gradient_steps=20)` works outside bioswim too: the
-algorithm is SB3's SAC, update for update. Each hidden layer of each critic is Linear → Dropout → LayerNorm →
-activation; the twin critics are one module (bioswim/learn/critic_ensemble.py). As in DroQ's reference
-implementation, the target critics use dropout too while training (SB3 keeps its SAC target critics in
-evaluation mode). Models saved with separate critics (`qf0`, `qf1`) load into the stacked ones.
+Written in SB3's style, so that `DroQ("MlpPolicy", env, gradient_steps=20, policy_delay=20)` works outside
+bioswim too: the algorithm is SB3's SAC, update for update, except that the actor and the entropy coefficient
+may be updated once every `policy_delay` critic updates (TD3's and CrossQ's name; REDQ's and DroQ's reference
+code, `policy_update_delay=20`, update them once per env step). Each hidden layer of each critic is Linear →
+Dropout → LayerNorm → activation; the twin critics are one module (bioswim/learn/critic_ensemble.py). As in
+DroQ's reference implementation, the target critics use dropout too while training (SB3 keeps its SAC target
+critics in evaluation mode). Models saved with separate critics (`qf0`, `qf1`) load into the stacked ones.
 """
 
-from __future__ import annotations
-
-from typing import Any, ClassVar
+from typing import Annotated, Any, ClassVar
 
 import numpy as np
 import torch
+from pydantic import Field
 from stable_baselines3 import SAC
 from stable_baselines3.common.policies import BaseModel, BasePolicy
 from stable_baselines3.common.preprocessing import get_action_dim
@@ -103,8 +104,10 @@ class DroQPolicy(SACPolicy):
 
 
 class DroQ(SAC):
-    """SAC with DroQ's critics. Use it with a high update-to-data ratio: `train_freq=1, gradient_steps=20`.
+    """SAC with DroQ's critics, for a high update-to-data ratio: `train_freq=1, gradient_steps=20`.
 
+    As DroQ's reference code does, update the actor and the entropy coefficient once per env step with
+    `policy_delay=20` (each 20th update, counted over the run as TD3 and CrossQ count it; 1 is SAC's schedule).
     Or collect whole episodes and update after each, keeping the ratio: `train_freq=(1, "episode"),
     gradient_steps=-1, updates_per_env_step=20` (with `use_sde=True`, one exploration draw per episode).
     Each update is SAC's (SB3's `SAC.train`), with two savings that leave it unchanged: the minibatches of
@@ -113,8 +116,15 @@ class DroQ(SAC):
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": DroQPolicy}
 
-    def __init__(self, *args: Any, updates_per_env_step: int = 1, **kwargs: Any) -> None:
+    def __init__(
+        self,
+        *args: Any,
+        updates_per_env_step: Annotated[int, Field(ge=1)] = 1,
+        policy_delay: Annotated[int, Field(ge=1)] = 1,
+        **kwargs: Any,
+    ) -> None:
         self.updates_per_env_step = updates_per_env_step
+        self.policy_delay = policy_delay
         super().__init__(*args, **kwargs)
 
     def train(self, gradient_steps: int, batch_size: int = 64) -> None:
@@ -130,25 +140,32 @@ class DroQ(SAC):
         losses = []
         for step in range(gradient_steps):
             rows = slice(step * batch_size, (step + 1) * batch_size)
-            losses.append(self._update(ReplayBufferSamples(*(None if x is None else x[rows] for x in drawn))))
+            minibatch = ReplayBufferSamples(*(None if x is None else x[rows] for x in drawn))
+            losses.append(self._update(minibatch, (self._n_updates + step + 1) % self.policy_delay == 0))
             if step % self.target_update_interval == 0:
                 polyak_update(self.critic.parameters(), self.critic_target.parameters(), self.tau)
                 polyak_update(self.batch_norm_stats, self.batch_norm_stats_target, 1.0)
         self._n_updates += gradient_steps
-        means = torch.stack(losses).mean(dim=0).tolist() if losses else [np.nan] * 4
+        means = torch.stack(losses).nanmean(dim=0).tolist() if losses else [np.nan] * 4
         self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
         for name, value in zip(("ent_coef", "actor_loss", "critic_loss", "ent_coef_loss"), means, strict=True):
             if name != "ent_coef_loss" or self.ent_coef_optimizer is not None:
                 self.logger.record(f"train/{name}", value)
 
-    def _update(self, data: ReplayBufferSamples) -> torch.Tensor:
-        """One SAC update on one minibatch; its entropy coefficient, actor, critic and coefficient losses."""
+    def _update(self, data: ReplayBufferSamples, update_policy: bool = True) -> torch.Tensor:
+        """One update on one minibatch: the critics', then the actor's and the coefficient's if `update_policy`.
+
+        Its entropy coefficient and its actor, critic and coefficient losses (NaN for what it did not update).
+        """
         discounts = data.discounts if data.discounts is not None else self.gamma
         if self.use_sde:
             self.actor.reset_noise()
-        actions_pi, log_prob = self.actor.action_log_prob(data.observations)
-        log_prob = log_prob.reshape(-1, 1)
-        ent_coef, ent_coef_loss = self._update_entropy_coefficient(log_prob)
+        if update_policy:
+            actions_pi, log_prob = self.actor.action_log_prob(data.observations)
+            log_prob = log_prob.reshape(-1, 1)
+            ent_coef, ent_coef_loss = self._update_entropy_coefficient(log_prob)
+        else:
+            ent_coef, ent_coef_loss = self._entropy_coefficient(), torch.tensor(np.nan)
         with torch.no_grad():
             next_actions, next_log_prob = self.actor.action_log_prob(data.next_observations)
             next_q = torch.min(torch.cat(self.critic_target(data.next_observations, next_actions), dim=1), dim=1)[0]
@@ -159,6 +176,11 @@ class DroQ(SAC):
         self.critic.optimizer.zero_grad()
         critic_loss.backward()
         self.critic.optimizer.step()
+        actor_loss = self._update_actor(data, actions_pi, log_prob, ent_coef) if update_policy else torch.tensor(np.nan)
+        return torch.stack([ent_coef.reshape(()), actor_loss, critic_loss.detach(), ent_coef_loss])
+
+    def _update_actor(self, data, actions_pi, log_prob, ent_coef) -> torch.Tensor:
+        """One Adam step of the actor on SAC's loss against the critics just updated; the loss."""
         self.critic.q_values.requires_grad_(False)  # the actor's loss needs the critics' input gradients only
         q_pi = torch.cat(self.critic(data.observations, actions_pi), dim=1)
         self.critic.q_values.requires_grad_(True)
@@ -166,13 +188,19 @@ class DroQ(SAC):
         self.actor.optimizer.zero_grad()
         actor_loss.backward()
         self.actor.optimizer.step()
-        return torch.stack([ent_coef.reshape(()), actor_loss.detach(), critic_loss.detach(), ent_coef_loss])
+        return actor_loss.detach()
+
+    def _entropy_coefficient(self) -> torch.Tensor:
+        """The entropy coefficient as it stands (learned or fixed), out of any graph."""
+        if self.log_ent_coef is None:
+            return self.ent_coef_tensor
+        return torch.exp(self.log_ent_coef.detach())
 
     def _update_entropy_coefficient(self, log_prob: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """The entropy coefficient of this update and, when it is learned, its loss after one Adam step on it."""
         if self.ent_coef_optimizer is None or self.log_ent_coef is None:
-            return self.ent_coef_tensor, torch.tensor(np.nan)
-        ent_coef = torch.exp(self.log_ent_coef.detach())
+            return self._entropy_coefficient(), torch.tensor(np.nan)
+        ent_coef = self._entropy_coefficient()
         ent_coef_loss = -(self.log_ent_coef * (log_prob + self.target_entropy).detach()).mean()
         self.ent_coef_optimizer.zero_grad()
         ent_coef_loss.backward()

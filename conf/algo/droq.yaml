@@ -1,4 +1,4 @@
-# DroQ (seed 001, Fig. 10): SAC whose critics have dropout and layer norm, 20 critic updates per env step.
+# DroQ (seed 001, Fig. 10): SAC whose critics have dropout and layer norm; per env step 20 critic updates, one actor's.
 # Exploring once per episode instead of every step (the servo filters per-step noise out):
 #   algo.hyperparameters.use_sde=true 'algo.hyperparameters.train_freq=[1,episode]'
 #   algo.hyperparameters.gradient_steps=-1   (updates_per_env_step keeps 20 updates per env step)
@@ -25,4 +25,5 @@ hyperparameters:  # passed to SB3's SAC as they are
   train_freq: 1  # update after every env step
   gradient_steps: 20  # updates per env step: the update-to-data ratio (paper: 20)
   updates_per_env_step: 20  # the same ratio with gradient_steps -1 and train_freq counting episodes
+  policy_delay: 20  # critic updates per actor and α update; chosen: once per env step, as DroQ's reference code (REDQ's policy_update_delay=20); the paper gives the UTD ratio "for critic" only
   ent_coef: auto  # entropy coefficient, tuned to the target entropy

@@ -1,5 +1,6 @@
 # SAC (Haarnoja et al., 2018; SB3's SAC as it is) at DroQ's update-to-data ratio: the baseline that DroQ adds
-# dropout and layer norm to. Not in the four papers: a bare-library yardstick for the fish's learners.
+# dropout, layer norm and one actor update per env step to. Not in the four papers: a bare-library yardstick for
+# the fish's learners.
 defaults:
   - sb3_base
   - _self_

@@ -52,6 +52,16 @@ def test_a_contender_that_never_gets_there_takes_forever_and_fails():
     assert result.measured["protocol=robot"]["estimate"] == np.inf and result.verdict == "fails"
 
 
+@pytest.mark.parametrize("final", [0.0, -0.06])
+def test_a_reference_that_ends_without_swimming_forward_leaves_nothing_to_reach(final):
+    """DroQ ending at or below zero speed: a CrossQ that is at once as good does not hold the claim."""
+    still = curves("droq", "robot", lambda seed: [-0.06, -0.06, -0.06, final], [250, 500, 750, 1000])
+    at_once = curves("crossq", "robot", lambda seed: [0.0] * 4, [50, 100, 150, 200])
+    result = judged(still, at_once)
+    assert result.verdict == "inconclusive"
+    assert "≤ 0" in result.measured["protocol=robot"]["why"]
+
+
 def test_seeds_that_disagree_make_it_inconclusive():
     """One seed of three gets there at once, two never: resamples of the seeds land on both sides of 0.2."""
     split = curves(

@@ -99,7 +99,9 @@ def reaches_sooner(
 
     Per group of `by`: the first evaluation point at which the contender's mean score (over its runs) is at
     least the reference's mean final score, its mean wall-clock over the reference's mean wall-clock at its
-    end; the interval resamples each learner's runs apart. Never reaching it counts as an infinite time.
+    end; the interval resamples each learner's runs apart. Never reaching it counts as an infinite time. A
+    reference whose mean final score is not above zero (it does not swim forward) leaves nothing to reach: the
+    group is inconclusive, not held by a contender that matches standing still.
     """
     rows = scored(summary, score, normalizer)
     measured, verdicts, used = {}, [], 0
@@ -107,6 +109,11 @@ def reaches_sooner(
         mine, theirs = select_rows(group, contender), select_rows(group, reference)
         if mine.empty or theirs.empty:
             measured[label] = {"verdict": INCONCLUSIVE, "why": "no finished run of one of the two"}
+            verdicts.append(INCONCLUSIVE)
+            continue
+        target = float(final_points(theirs)["score"].mean())
+        if not target > 0:
+            measured[label] = {"verdict": INCONCLUSIVE, "why": f"the reference's mean final score {target:.3g} ≤ 0"}
             verdicts.append(INCONCLUSIVE)
             continue
         try:

@@ -48,6 +48,19 @@ claims:
       tolerance: 0.5
       by: [amplitude_deg]
       where: {protocol: swim_speed_robot_rl}
+  - id: swims_forward
+    text: In the robot's episodes DroQ's learned stroke swims the fish forward against the flow, per Φ
+    paper: the agent was able to rapidly learn how to oscillate the fin harmonically and swim in a straight line.
+    paper_value: a fish that swims (the paper gives no speed for DroQ)
+    figure: Fig. 10
+    tolerance: {value: 0.0, reason: "the paper gives no number: a fish that swims makes headway against the 60 mm/s flow (mean speed > 0), where a still or twitching fin drifts back with it"}
+    check:
+      _target_: bioswim.analysis.claims.mean_over_seeds
+      metric: speed_ratio_to_best_square
+      op: ">"
+      threshold: 0.0
+      by: [amplitude_deg]
+      where: {protocol: swim_speed_robot_rl}
   - id: speed_ratio_robot_protocol
     kind: bioswim
     text: In the robot's episodes (128 × 50 ms, φc observed) DroQ reaches ≥ 85% of the best square wave's speed, per Φ

@@ -67,11 +67,14 @@ def fractions(contender: tuple[np.ndarray, np.ndarray], reference: tuple[np.ndar
 def time_fraction_interval(contender: pd.DataFrame, reference: pd.DataFrame) -> Interval:
     """The contender's time to the reference's final score over the reference's time, with a 95% bootstrap interval.
 
-    Each learner's runs are resampled apart; the reference's runs must share their last evaluation point.
+    Each learner's runs are resampled apart; the reference's runs must share their last evaluation point, and
+    their mean final score must be above zero (a reference that does not swim forward leaves nothing to reach).
     """
     c_curves, r_curves = curves_of(contender), curves_of(reference)
     if np.isnan(r_curves[0][:, -1]).any():
         raise ValueError("the reference's runs do not share their last evaluation point")
+    if not (target := r_curves[0][:, -1].mean()) > 0:
+        raise ValueError(f"the reference's mean final score {target:.3g} ≤ 0")
     n_c, n_r = len(c_curves[0]), len(r_curves[0])
     estimate = float(fractions(c_curves, r_curves, np.arange(n_c)[None, :], np.arange(n_r)[None, :])[0])
     if min(n_c, n_r) < 2:
@@ -111,14 +114,9 @@ def reaches_sooner(
             measured[label] = {"verdict": INCONCLUSIVE, "why": "no finished run of one of the two"}
             verdicts.append(INCONCLUSIVE)
             continue
-        target = float(final_points(theirs)["score"].mean())
-        if not target > 0:
-            measured[label] = {"verdict": INCONCLUSIVE, "why": f"the reference's mean final score {target:.3g} ≤ 0"}
-            verdicts.append(INCONCLUSIVE)
-            continue
         try:
             interval = time_fraction_interval(mine, theirs)
-        except ValueError as exc:  # the reference's runs end at different points: no one final score
+        except ValueError as exc:  # no one final score to reach, or one at or below zero
             measured[label] = {"verdict": INCONCLUSIVE, "why": str(exc)}
             verdicts.append(INCONCLUSIVE)
             continue

@@ -31,7 +31,7 @@ from bioswim.records import (
     write_atomic,
 )
 from bioswim.study import StudyOutcome, aggregate
-from bioswim.sweep.plan import SweepPlan, plan_sweep
+from bioswim.sweep.plan import SweepPlan, folder_name, plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
 from bioswim.wording import counted
 
@@ -84,9 +84,9 @@ class StudyRunner:
             lines.append(f"the full profile takes {plan.study.runtime} on the README's reference machine")
         return lines
 
-    def run(self, overrides: list[str], command: list[str]) -> tuple[StudyOutcome, Path]:
-        """Plan, lock the study folder, run the sweep through Hydra, record provenance, aggregate: the outcome."""
-        plan = self.plan(overrides)
+    def run(self, overrides: list[str], command: list[str], plan: SweepPlan | None = None) -> tuple[StudyOutcome, Path]:
+        """Plan (unless given the plan), lock the study folder, run the sweep, record provenance, aggregate."""
+        plan = plan or self.plan(overrides)
         with study_lock(plan.sweep_dir):
             self.refuse_to_replace(plan)
             settle_stale_runs(plan.sweep_dir, plan.run_names, self.rerun_stale)
@@ -145,11 +145,16 @@ class StudyRunner:
         missing = [s.name for s in specs if profile != "full" and profile not in s.profiles]
         if missing:
             raise ConfigError(f"profile={profile}: study {missing[0]} has no such profile; name the studies that do")
+        if outputs.exists() and not outputs.is_dir():
+            raise ConfigError(f"--outputs {outputs}: a file, not a folder for the study folders")
+        every_overrides = [
+            [f"study={s.name}", f"profile={profile}", f"hydra.sweep.dir={outputs / folder_name(s.name, profile)}"]
+            for s in specs
+        ]
+        plans = [self.plan(overrides) for overrides in every_overrides]  # every study's input checked before any runs
         results, all_ok = [], True
-        for spec in specs:
-            folder = outputs / (spec.name if profile == "full" else f"{spec.name}-{profile}")
-            overrides = [f"study={spec.name}", f"profile={profile}", f"hydra.sweep.dir={folder}"]
-            outcome, study_dir = self.run(overrides, ["bioswim", "run", *overrides])
+        for spec, overrides, plan in zip(specs, every_overrides, plans, strict=True):
+            outcome, study_dir = self.run(overrides, ["bioswim", "run", *overrides], plan)
             on_outcome(study_dir, outcome)
             all_ok = all_ok and outcome.all_ok()
             results.append(

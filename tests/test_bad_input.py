@@ -160,6 +160,16 @@ OVERRIDE_CASES = {
         ["Terrains does not fit robot", "FishODE", "terrain_roughness_h"],
     ),
     "unknown_reference": (["study=fish_ppo", "evaluate=nope"], ["unknown evaluate 'nope'", "square_waves"]),
+    "unknown_policy": (["study=fish_ppo", "algo.policy=nope"], ["algo.policy", "nope", "PPO", "MlpPolicy"]),
+    "policy_path_to_no_policy": (["study=fish_ppo", "algo.policy=os.path"], ["algo.policy", "not an SB3 policy"]),
+    "unknown_policy_keyword": (
+        ["study=fish_ppo", "+algo.policy_kwargs.nope=1"],
+        ["unknown key algo.policy_kwargs.nope", "MlpPolicy", "net_arch"],
+    ),
+    "unknown_device": (["study=fish_ppo", "algo.device=nope"], ["algo.device", "nope", "cpu", "cuda"]),
+    "study_name_out_of_the_studies": (["study=../conf/config"], ["study=../conf/config", "fish_speed"]),
+    "unknown_launcher": (["study=fish_speed", "hydra/launcher=nope"], ["hydra/launcher", "nope", "joblib", "basic"]),
+    "value_with_an_accent_unquoted": (["study=fish_speed", "algo.waveform=squäre"], ["algo.waveform", "key='value'"]),
     "override_without_a_key": (["study=fish_speed", "=1.5"], ["=1.5", "an override names a key"]),
     "appended_override_without_a_key": (["study=fish_speed", "+=1.5"], ["+=1.5", "an override names a key"]),
 }
@@ -283,3 +293,34 @@ def test_interpolation_to_a_missing_key(tmp_path: Path) -> None:
     result = run_bioswim(tmp_path, "study=fish_speed", "algo.phase_deg=${nope}")
     assert_bad_input(result, tmp_path, "algo.phase_deg")
     assert snapshot(tmp_path) == {}
+
+
+def test_a_folder_of_other_files_is_refused_and_kept(tmp_path: Path) -> None:
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "report.md").write_text("my notes\n")
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "study=fish_speed", sweep_dir=mine)
+    assert_bad_input(result, tmp_path, f"hydra.sweep.dir={mine}", "not a study folder", "report.md")
+    assert snapshot(tmp_path) == before
+
+
+def test_another_study_s_folder_is_refused_and_kept(tmp_path: Path) -> None:
+    theirs = tmp_path / "theirs"
+    theirs.mkdir()
+    (theirs / "sweep.json").write_text('{"study": "fish_speed", "profile": "smoke", "runs": [], "keys": []}\n')
+    (theirs / "summary.csv").write_text("run,status\n")
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "study=fish_ppo", sweep_dir=theirs)
+    assert_bad_input(result, tmp_path, "study folder of fish_speed", "fish_ppo a folder of its own")
+    assert snapshot(tmp_path) == before
+
+
+def test_a_folder_left_by_a_sweep_stopped_before_its_plan_is_taken(tmp_path: Path) -> None:
+    folder = tmp_path / "early"
+    folder.mkdir()
+    (folder / ".bioswim.lock").write_text("")
+    (folder / "study.yaml").write_text("")
+    result = run_bioswim(tmp_path, "study=fish_speed", "--dry-run", sweep_dir=folder)
+    assert result.returncode == 0, result.stderr
+    assert "9 runs into" in result.stdout

@@ -71,3 +71,20 @@ def test_run_help_lists_every_config_group_with_its_options(capsys):
     for group in ("robot", "task", "algo", "evaluate", "profile", "hydra/launcher"):
         options = ", ".join(sorted(path.stem for path in (CONF_DIR / group).glob("*.yaml")))
         assert f"{group} {options}" in help_text
+
+
+@pytest.mark.parametrize(
+    ("argv", "named"),
+    [
+        (["nope"], "invalid choice: 'nope'"),
+        (["export", "somewhere"], "bioswim export: the following arguments are required: --tables"),
+        (["fit", "fin", "x.csv", "--out", "o", "--substeps", "abc"], "bioswim fit fin: argument --substeps"),
+        (["run", "study=fish_speed", "--info", "nope"], "bioswim run: argument --info/-i: invalid choice"),
+    ],
+)
+def test_an_argument_error_is_one_line_naming_the_command_exit_2(argv, named, capsys):
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("bioswim: error: ") and named in lines[0], captured.err
+    assert "--help)" in lines[0] and captured.out == ""

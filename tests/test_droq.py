@@ -11,7 +11,7 @@ from stable_baselines3.common.torch_layers import create_mlp
 from torch import nn
 
 import bioswim  # noqa: F401
-from bioswim.entries import make_algo, make_task
+from bioswim.entries import entry, make_algo, make_task, resolved
 from bioswim.evaluate.episodes import run_episode
 from bioswim.learn.critic_ensemble import CriticEnsemble, dropout_mask
 from bioswim.learn.droq import DroQ
@@ -179,7 +179,7 @@ def test_a_delay_or_ratio_below_one_or_not_an_integer_is_refused_naming_the_key(
     from bioswim.algos.sb3 import SB3Learner
     from bioswim.errors import ConfigError
 
-    algo = {"algorithm": "bioswim.learn.droq.DroQ", "hyperparameters": {key: value}}
+    algo = {**resolved("algo", "droq", {"profile": entry("profile", "smoke")}), "hyperparameters": {key: value}}
     with pytest.raises(ConfigError, match=rf"algo\.hyperparameters\.{key}={value}"):
         SB3Learner.check_config(algo, {})
 

@@ -195,3 +195,26 @@ def test_fit_refuses_a_fin_table_without_run_ids_and_cells_beyond_any_reading(sy
     assert main(["fit", "drag", str(tmp_path / "huge.csv"), "--out", str(tmp_path / "b")]) == 2
     assert "beyond ±1e+06" in capsys.readouterr().err
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_fit_refuses_to_replace_an_earlier_fit_unless_forced(synthesized, tmp_path, capsys):
+    out = tmp_path / "drag"
+    args = ["fit", "drag", str(synthesized / "drag.csv"), "--out", str(out)]
+    assert main(args) == 0
+    written = {path.name: path.read_bytes() for path in out.iterdir()}
+    (out / "fit.json").write_text("my edits\n")
+    capsys.readouterr()
+    assert main(args) == 2
+    error = capsys.readouterr().err
+    assert error.startswith("bioswim: error: --out") and "fit.json" in error and "--force" in error
+    assert (out / "fit.json").read_text() == "my edits\n"
+    assert main([*args, "--force"]) == 0
+    assert {path.name: path.read_bytes() for path in out.iterdir()} == written
+
+
+def test_synthesize_refuses_a_seed_numpy_cannot_take_and_its_own_tables_unless_forced(synthesized, capsys):
+    assert main(["fit", "synthesize", "--out", str(synthesized / "new"), "--seed", "-1"]) == 2
+    assert "--seed -1: expected an integer from 0 to 2**32 - 1" in capsys.readouterr().err
+    assert not (synthesized / "new").exists()
+    assert main(["fit", "synthesize", "--out", str(synthesized)]) == 2
+    assert "already holds traces.csv, thrust.csv, drag.csv" in capsys.readouterr().err

@@ -128,9 +128,10 @@ def test_train_freq_from_yaml_counts_episodes():
 
 
 def test_unknown_hyperparameter_is_rejected():
+    from bioswim.entries import entry, resolved
     from bioswim.errors import ConfigError
 
-    params = {"algorithm": "stable_baselines3.PPO", "hyperparameters": {"n_stepz": 3}}
+    params = {**resolved("algo", "ppo", {"profile": entry("profile", "smoke")}), "hyperparameters": {"n_stepz": 3}}
     with pytest.raises(ConfigError, match=r"algo\.hyperparameters\.n_stepz"):
         SB3Learner.check_config(params, {})
 

@@ -29,3 +29,12 @@ def test_reproduce_rejects_unknown_studies_and_missing_profiles(tmp_path, capsys
     assert main(["reproduce", "profile=cpu", "--outputs", str(tmp_path)]) == 2  # only fish_drqv2 has one
     assert "has no such profile" in capsys.readouterr().err
     assert not any(tmp_path.iterdir())  # nothing written
+
+
+def test_reproduce_checks_every_study_before_it_runs_the_first(tmp_path, capsys):
+    (tmp_path / "fish_ppo-smoke").write_text("a file where fish_ppo's folder would go\n")
+    assert main(["reproduce", "fish_speed", "fish_ppo", "profile=smoke", "--outputs", str(tmp_path)]) == 2
+    assert "fish_ppo-smoke is a file" in capsys.readouterr().err
+    assert sorted(path.name for path in tmp_path.iterdir()) == ["fish_ppo-smoke"]  # fish_speed did not run
+    assert main(["reproduce", "fish_speed", "--outputs", str(tmp_path / "fish_ppo-smoke")]) == 2
+    assert "--outputs" in capsys.readouterr().err

@@ -67,11 +67,13 @@ class SB3Learner:
 
     @classmethod
     def check_config(cls, algo: dict[str, Any], robot: dict[str, Any]) -> None:
-        """Reject hyperparameters that the SB3 algorithm does not take."""
+        """Reject a policy, device, policy keyword or hyperparameter that the SB3 algorithm does not take."""
         del robot
         algorithm = import_target(algo["algorithm"])
         if not (inspect.isclass(algorithm) and hasattr(algorithm, "learn")):
             raise ConfigError(f"algo.algorithm={algo['algorithm']!r}: not an SB3-style algorithm class")
+        check_policy(algorithm, algo["policy"], algo["policy_kwargs"] or {})
+        check_device(algo["device"])
         allowed = constructor_parameters(algorithm) - SET_BY_BIOSWIM
         for name, value in (algo["hyperparameters"] or {}).items():
             if name not in allowed:
@@ -106,7 +108,7 @@ class SB3Learner:
         if hasattr(algorithm, "wrap_env"):  # an algorithm that needs its own env wrappers (DrQ-v2: frame stack)
             env = algorithm.wrap_env(env)
         return algorithm(
-            self.policy,
+            policy_class(algorithm, self.policy),
             env,
             seed=seed,
             device=self.device,
@@ -206,6 +208,53 @@ def constructor_parameters(cls: type) -> set[str]:
         if not any(p.kind == p.VAR_KEYWORD for p in parameters):
             break
     return names
+
+
+SET_BY_SB3 = {"observation_space", "action_space", "lr_schedule"}  # policy arguments the algorithm gives itself
+
+
+def policy_class(algorithm: type, policy: str) -> type:
+    """The policy class a name gives: one of the algorithm's `policy_aliases`, or a dotted path to a policy class."""
+    from stable_baselines3.common.policies import BasePolicy
+
+    aliases = getattr(algorithm, "policy_aliases", {})
+    if policy in aliases:
+        return aliases[policy]
+    shown = policy if len(policy) <= 60 else f"{policy[:60]}..."
+    allowed = f"allowed for {algorithm.__name__}: {', '.join(sorted(aliases))}, or a policy class's dotted path"
+    if "." not in policy:
+        raise ConfigError(f"algo.policy={shown!r}: {allowed}")
+    try:
+        found = import_target(policy)
+    except ConfigError:
+        raise ConfigError(f"algo.policy={shown!r} cannot be imported; {allowed}") from None
+    if not (inspect.isclass(found) and issubclass(found, BasePolicy)):
+        raise ConfigError(f"algo.policy={shown!r}: not an SB3 policy class; {allowed}")
+    return found
+
+
+def check_policy(algorithm: type, policy: str, policy_kwargs: dict[str, Any]) -> None:
+    """The policy is one the algorithm names or a policy class, and each policy keyword is one that class takes."""
+    allowed = constructor_parameters(policy_class(algorithm, policy)) - SET_BY_SB3
+    unknown = sorted(set(policy_kwargs) - allowed)
+    if unknown:
+        raise ConfigError(
+            f"unknown key algo.policy_kwargs.{unknown[0]} of {algorithm.__name__}'s {policy}; "
+            f"allowed: {', '.join(sorted(allowed))}"
+        )
+
+
+def check_device(device: str) -> None:
+    """The device is SB3's `auto` or one torch names (cpu, cuda, cuda:1, mps)."""
+    import torch
+
+    if device == "auto":
+        return
+    try:
+        torch.device(device)
+    except (RuntimeError, ValueError):
+        shown = device if len(device) <= 40 else f"{device[:40]}..."
+        raise ConfigError(f"algo.device={shown!r}: expected auto, cpu, cuda, cuda:N or mps") from None
 
 
 def parameter_type(cls: type, name: str) -> Any:

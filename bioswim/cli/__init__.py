@@ -10,6 +10,7 @@ import textwrap
 from collections.abc import Sequence
 from importlib.metadata import version
 from pathlib import Path
+from typing import NoReturn
 
 from bioswim.cli.fit_parser import add_fit_parser
 from bioswim.errors import ConfigError, DiskFull, StudyInterrupted, Terminated, full_disk_text, is_full_disk
@@ -36,10 +37,19 @@ SHELL_COMPLETION = (
 )
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """argparse's parser whose errors are bioswim's: one line on stderr, exit code 2 (a ConfigError)."""
+
+    def error(self, message: str) -> NoReturn:
+        """Raise the parse error as a ConfigError naming the command it belongs to."""
+        command = "" if self.prog == "bioswim" else f"{self.prog}: "
+        raise ConfigError(f"{command}{message} (see {self.prog} --help)")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = argparse.ArgumentParser(prog="bioswim", description=USAGE, formatter_class=argparse.RawTextHelpFormatter)
+    parser = OneLineParser(prog="bioswim", description=USAGE, formatter_class=argparse.RawTextHelpFormatter)
     parser.add_argument("--version", action="version", version=f"bioswim {version('bioswim')}")
     commands = parser.add_subparsers(dest="command", required=True)
     listing = commands.add_parser("list", help="list the studies")
@@ -122,7 +132,7 @@ def one_line(text: str) -> str:
 
 def run_parser() -> argparse.ArgumentParser:
     """The arguments of `bioswim run`: Hydra overrides, in any order with its flags (Hydra's among them)."""
-    run = argparse.ArgumentParser(
+    run = OneLineParser(
         prog="bioswim run",
         description="Run a study's sweep: bioswim run study=NAME [GROUP=OPTION] [KEY=VALUE ...] "
         "(`bioswim list` names the studies)",
@@ -149,10 +159,10 @@ def run_parser() -> argparse.ArgumentParser:
 def config_groups_text() -> str:
     """The config groups and their options (conf/), as `run --help` lists them after its flags."""
     from bioswim.config import CONF_DIR
-    from bioswim.sweep.plan import GROUPS
+    from bioswim.sweep.plan import GROUPS, LAUNCHERS
 
     lines = ["config groups (GROUP=OPTION; GROUP=PATH.yaml, or --config-dir, adds one of yours):"]
-    for group in (*GROUPS, "hydra/launcher"):
+    for group in (*GROUPS, LAUNCHERS):
         options = ", ".join(sorted(path.stem for path in (CONF_DIR / group).glob("*.yaml")))
         lines += textwrap.wrap(options, width=100, initial_indent=f"  {group:<16}", subsequent_indent=" " * 18)
     return "\n".join(lines)

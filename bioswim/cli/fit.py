@@ -29,10 +29,18 @@ FITTED_KEYS = {
 }
 
 
-def check_out_folder(out: Path) -> None:
-    """Refuse an --out that exists and is not a folder."""
+FIT_FILES = ("fit.json", "robot.yaml", "figure.png")  # what a fit writes into --out
+SYNTHESIZED_FILES = ("traces.csv", "thrust.csv", "drag.csv")  # what `fit synthesize` writes into --out
+SEED_LIMIT = 2**32  # numpy's seeds: 0 to 2**32 - 1
+
+
+def check_out_folder(out: Path, written: tuple[str, ...], force: bool) -> None:
+    """Refuse an --out that exists and is not a folder, or that holds files this action writes, unless forced."""
     if out.exists() and not out.is_dir():
-        raise ConfigError(f"--out {out}: a file, not a folder; give a folder to write fit.json and robot.yaml into")
+        raise ConfigError(f"--out {out}: a file, not a folder; give a folder to write {', '.join(written)} into")
+    there = [name for name in written if (out / name).exists()]
+    if there and not force:
+        raise ConfigError(f"--out {out} already holds {', '.join(there)}: give another folder, or add --force")
 
 
 def check_base_robot(robot: Path, keys: list[str]) -> None:
@@ -51,7 +59,7 @@ def check_base_robot(robot: Path, keys: list[str]) -> None:
 
 def fit_command(args: argparse.Namespace) -> int:
     """Run one `bioswim fit` action; 1 when the fit does not converge (nothing written), else 0."""
-    check_out_folder(args.out)
+    check_out_folder(args.out, SYNTHESIZED_FILES if args.action == "synthesize" else FIT_FILES, args.force)
     if args.action == "synthesize":
         return synthesize_command(args)
     if args.action == "beaver":
@@ -155,6 +163,8 @@ def parse_params(text: str) -> dict[str, float]:
 def synthesize_command(args: argparse.Namespace) -> int:
     """Write traces.csv, thrust.csv and drag.csv from the given parameters."""
     values = parse_params(args.params)
+    if not 0 <= args.seed < SEED_LIMIT:
+        raise ConfigError(f"--seed {args.seed}: expected an integer from 0 to 2**32 - 1 (numpy's seeds)")
     if not (math.isfinite(args.noise_deg) and args.noise_deg >= 0):
         raise ConfigError(f"--noise-deg {args.noise_deg:g}: must be a finite number ≥ 0")
     rng = np.random.default_rng(args.seed)

@@ -28,4 +28,6 @@ def add_fit_parser(commands) -> None:
     synth.add_argument("--out", type=Path, required=True, help="folder for traces.csv, thrust.csv, drag.csv")
     synth.add_argument("--params", default="", help="NAME=VALUE,... of lambda Omega Delta omega0 xi Ct Cd (SI)")
     synth.add_argument("--noise-deg", type=float, default=0.5, help="std of the fin-angle noise (deg)")
-    synth.add_argument("--seed", type=int, default=0, help="seed of the noise")
+    synth.add_argument("--seed", type=int, default=0, help="seed of the noise (0 to 2**32 - 1)")
+    for action in (*(actions.choices[name] for name in ("fin", "thrust", "drag", "beaver")), synth):
+        action.add_argument("--force", action="store_true", help="replace the files an earlier fit wrote in --out")

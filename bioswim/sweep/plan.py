@@ -16,7 +16,8 @@ from omegaconf.errors import OmegaConfBaseException
 from bioswim.config import COMPONENTS, CONF_DIR, resolved_config, validate_resolved
 from bioswim.errors import ConfigError
 from bioswim.files import read_text, read_yaml
-from bioswim.records import PLAN, STUDY_COPY, write_atomic
+from bioswim.lock import LOCK
+from bioswim.records import PLAN, STUDY_COPY, read_plan, write_atomic
 from bioswim.sweep.compose import JobComposer, parse_all, parse_override
 from bioswim.sweep.hydra_private import BasicSweeper, get_overrides_dirname
 from bioswim.sweep.study_spec import StudySpec, find_study, hydra_value, load_study
@@ -24,6 +25,7 @@ from bioswim.sweep.study_targets import check_targets
 from bioswim.sweep.sweep_size import check_sweep_values
 
 GROUPS = ("robot", "task", "algo", "evaluate", "profile")
+LAUNCHERS = "hydra/launcher"  # the config group of Hydra's launchers (conf/hydra/launcher/, and Hydra's basic)
 NAME_MAX = 255  # bytes in one file or folder name (Linux's ext4, XFS, tmpfs; macOS's APFS)
 
 
@@ -75,7 +77,9 @@ def parse_overrides(args: list[str]) -> list[Override]:
             parsed.append(parse_override(arg))
         except OverrideParseException as exc:
             reason = str(exc).splitlines()[0]
-            raise ConfigError(f"cannot parse override {arg!r}: {reason}") from None
+            raise ConfigError(
+                f"cannot parse override {arg!r}: {reason}; quote a value with spaces or other characters: key='value'"
+            ) from None
     return parsed
 
 
@@ -136,6 +140,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
 
     _check_run_folders(hydra_lines)
     sweep_dir = _sweep_dir(hydra_lines, spec.name, profile)
+    _check_study_folder(sweep_dir, spec.name)
     hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={hydra_value(str(sweep_dir))}"
     hydra_lines["hydra.job.config.override_dirname.exclude_keys"] = (
         f"hydra.job.config.override_dirname.exclude_keys=[{','.join(map(hydra_value, fixed_keys))}]"
@@ -219,11 +224,16 @@ def _check_run_folders(hydra_lines: dict[str, str]) -> None:
                 raise ConfigError(f"{line}: give a plain folder name inside the run's folder (no .., no absolute path)")
 
 
+def folder_name(study: str, profile: str) -> str:
+    """A study's folder name in outputs/: the study's, with the profile after it unless full."""
+    return study if profile == "full" else f"{study}-{profile}"
+
+
 def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
     """The study folder: the user's hydra.sweep.dir, or outputs/<study> (outputs/<study>-<profile>)."""
     line = hydra_lines.get("hydra.sweep.dir")
     if line is None:
-        return Path("outputs") / (study if profile == "full" else f"{study}-{profile}")
+        return Path("outputs") / folder_name(study, profile)
     value = parse_override(line).value()
     if not isinstance(value, str) or "${" in line:
         raise ConfigError(f"{line}: give the folder as a plain path (no sweep, no interpolation)")
@@ -243,6 +253,28 @@ def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
                 )
             break
     return path
+
+
+BEFORE_PLAN = (LOCK, STUDY_COPY)  # what a sweep stopped before its sweep.json leaves in its folder
+
+
+def _check_study_folder(path: Path, study: str) -> None:
+    """Refuse a folder that holds another study's records, or files that are not a study's: nothing is replaced."""
+    if not path.is_dir():
+        return
+    if (path / PLAN).is_file():
+        owner = read_plan(path)["study"]
+        if owner != study:
+            raise ConfigError(
+                f"hydra.sweep.dir={path} is the study folder of {owner}: give {study} a folder of its own"
+            )
+        return
+    others = sorted(entry.name for entry in path.iterdir() if entry.name not in BEFORE_PLAN)
+    if others:
+        raise ConfigError(
+            f"hydra.sweep.dir={path} holds files but is not a study folder (no {PLAN}; it holds {others[0]!r}"
+            f"{f' and {len(others) - 1} more' if len(others) > 1 else ''}): give a new or empty folder"
+        )
 
 
 def _searchpath(config_dirs: list[Path]) -> list[str]:
@@ -292,11 +324,12 @@ def validate_jobs(jobs: list[list[str]], hydra_overrides: list[str], config_dirs
 def _missing_config_message(exc: MissingConfigException, config_dirs: list[Path]) -> str:
     """'unknown robot 'x'; allowed: ...' from Hydra's message about a missing config."""
     text = str(exc)
-    for group in GROUPS:
+    for group in (*GROUPS, LAUNCHERS):
         if f"'{group}/" in text:
-            options = sorted({p.stem for d in [CONF_DIR, *config_dirs] for p in (d / group).glob("*.yaml")})
+            options = {p.stem for d in [CONF_DIR, *config_dirs] for p in (d / group).glob("*.yaml")}
+            options |= {"basic"} if group == LAUNCHERS else set()  # Hydra's own launcher
             name = text.split(f"'{group}/", 1)[1].split("'", 1)[0]
-            return f"unknown {group} {name!r}; allowed: {', '.join(options)}"
+            return f"unknown {group} {name!r}; allowed: {', '.join(sorted(options))}"
     return text.splitlines()[0]
 
 

@@ -232,11 +232,13 @@ def find_study(name: str, extra_dirs: list[Path] = ()) -> Path:
     as_path = Path(name)
     if as_path.suffix in (".yaml", ".yml") and as_path.is_file():
         return as_path
+    known = ", ".join(sorted(list_studies(list(extra_dirs)))) or "none"
+    if len(as_path.parts) != 1 or name.startswith("."):  # a name, not a way out of studies/
+        raise ConfigError(f"study={name}: give a study's name (allowed: {known}) or the path of a .yaml study file")
     for folder in study_dirs(list(extra_dirs)):
         candidate = folder / f"{name}.yaml"
         if candidate.is_file():
             return candidate
-    known = ", ".join(sorted(list_studies(list(extra_dirs)))) or "none"
     raise ConfigError(f"unknown study {name!r}; allowed: {known}")
 
 

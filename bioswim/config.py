@@ -32,11 +32,12 @@ CONF_DIR = PACKAGE_ROOT / "conf"
 STUDIES_DIR = PACKAGE_ROOT / "studies"
 
 
-def check_config_dirs(config_dirs: list[Path]) -> list[Path]:
-    """The config folders, each an existing folder (a ConfigError, before anything is written, if not)."""
+def check_config_dirs(config_dirs: list[Path], given_by: str = "--config-dir") -> list[Path]:
+    """The config folders, each an existing folder (a ConfigError naming the flag or key that gave it, if not)."""
     for folder in config_dirs:
         if not Path(folder).is_dir():
-            raise ConfigError(f"--config-dir={folder}: no such folder (give a folder with conf groups or studies/)")
+            what = "a file, not a folder" if Path(folder).exists() else "no such folder"
+            raise ConfigError(f"{given_by}={folder}: {what} (give a folder with conf groups or studies/)")
     return list(config_dirs)
 
 

@@ -49,7 +49,7 @@ class StudyRunner:
 
     def config_dirs_of(self, overrides: list[str]) -> list[Path]:
         """The runner's config folders, then those a `hydra.searchpath` override names."""
-        return self.config_dirs + check_config_dirs(searchpath_dirs(overrides))
+        return self.config_dirs + check_config_dirs(searchpath_dirs(overrides), "hydra.searchpath")
 
     def plan(self, overrides: list[str]) -> SweepPlan:
         """The study's sweep with every job validated; the chosen launcher warms up meanwhile."""
@@ -133,6 +133,17 @@ class StudyRunner:
             "hydra.sweep.dir=..., or add --force to replace them"
         )
 
+    def reproduce_plan(self, overrides: list[str], outputs: Path) -> SweepPlan:
+        """A study's plan under reproduce; a study folder refused is named by the --outputs it came from."""
+        sweep_dir = next(o for o in overrides if o.startswith("hydra.sweep.dir="))
+        try:
+            return self.plan(overrides)
+        except ConfigError as error:
+            if sweep_dir not in str(error):
+                raise
+            named = f"--outputs {outputs} (its folder {sweep_dir.removeprefix('hydra.sweep.dir=')})"
+            raise ConfigError(str(error).replace(sweep_dir, named)) from None
+
     def reproduce(
         self, names: list[str], profile: str, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]
     ) -> tuple[list[dict], bool]:
@@ -151,7 +162,7 @@ class StudyRunner:
             [f"study={s.name}", f"profile={profile}", f"hydra.sweep.dir={outputs / folder_name(s.name, profile)}"]
             for s in specs
         ]
-        plans = [self.plan(overrides) for overrides in every_overrides]  # every study's input checked before any runs
+        plans = [self.reproduce_plan(overrides, outputs) for overrides in every_overrides]  # all checked first
         results, all_ok = [], True
         for spec, overrides, plan in zip(specs, every_overrides, plans, strict=True):
             outcome, study_dir = self.run(overrides, ["bioswim", "run", *overrides], plan)

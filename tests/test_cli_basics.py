@@ -1,5 +1,8 @@
 """What every command-line tool offers: its version, and counts that read as English."""
 
+import signal
+import subprocess
+import sys
 from importlib.metadata import version
 
 import pandas as pd
@@ -88,3 +91,14 @@ def test_an_argument_error_is_one_line_naming_the_command_exit_2(argv, named, ca
     lines = captured.err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("bioswim: error: ") and named in lines[0], captured.err
     assert "--help)" in lines[0] and captured.out == ""
+
+
+def test_a_reader_that_stops_reading_ends_the_command_quietly(tmp_path):
+    """`bioswim run --dry-run | head` with head gone before the first line: exit 128 + SIGPIPE, no traceback."""
+    command = [sys.executable, "-m", "bioswim.cli", "run", "study=fish_speed", "--dry-run"]
+    process = subprocess.Popen(command, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.close()  # the reader goes away before bioswim writes
+    stderr = process.stderr.read().decode()
+    assert process.wait(timeout=120) == 128 + signal.SIGPIPE
+    assert stderr == ""
+    assert not any(tmp_path.iterdir())

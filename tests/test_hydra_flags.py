@@ -44,7 +44,8 @@ def test_info_prints_hydra_s_defaults_list(tmp_path):
     [
         (["--shell-completion"], "--shell-completion: not offered"),
         (["--config-dir", "/nonexistent/conf"], "--config-dir=/nonexistent/conf: no such folder"),
-        (["hydra.searchpath=[file:///nonexistent/conf]"], "--config-dir=/nonexistent/conf: no such folder"),
+        (["hydra.searchpath=[file:///nonexistent/conf]"], "hydra.searchpath=/nonexistent/conf: no such folder"),
+        (["--config-dir", __file__], f"--config-dir={__file__}: a file, not a folder"),
     ],
 )
 def test_refused_flags_exit_2_with_one_line_and_write_nothing(tmp_path, capsys, args, says):

@@ -34,7 +34,9 @@ def test_reproduce_rejects_unknown_studies_and_missing_profiles(tmp_path, capsys
 def test_reproduce_checks_every_study_before_it_runs_the_first(tmp_path, capsys):
     (tmp_path / "fish_ppo-smoke").write_text("a file where fish_ppo's folder would go\n")
     assert main(["reproduce", "fish_speed", "fish_ppo", "profile=smoke", "--outputs", str(tmp_path)]) == 2
-    assert "fish_ppo-smoke is a file" in capsys.readouterr().err
+    error = capsys.readouterr().err
+    assert "fish_ppo-smoke is a file" in error and f"--outputs {tmp_path}" in error  # the flag given, not Hydra's key
+    assert "hydra.sweep.dir" not in error
     assert sorted(path.name for path in tmp_path.iterdir()) == ["fish_ppo-smoke"]  # fish_speed did not run
     assert main(["reproduce", "fish_speed", "--outputs", str(tmp_path / "fish_ppo-smoke")]) == 2
     assert "--outputs" in capsys.readouterr().err

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import signal
 import sys
 import textwrap
 from collections.abc import Sequence
@@ -115,6 +116,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except DiskFull as stop:
         print(f"bioswim: error: {one_line(str(stop))}", file=sys.stderr)
         return stop.exit_code
+    except BrokenPipeError:  # the reader of stdout went away (`bioswim run --dry-run | head`): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # Python's own advice: no second error at exit
+        return 128 + signal.SIGPIPE
     except OSError as error:  # a full disk outside a sweep (report, fit, render): one line too
         if not is_full_disk(error):
             raise

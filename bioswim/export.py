@@ -3,18 +3,20 @@
 The claims (the paper's value, the threshold, what was measured with its interval and runs, the verdict), the
 values the paper only reports, and each table the study file names, as report.md shows them, computed from the
 records. LaTeX is written by pandas' Styler (booktabs rules, text escaped, numbers to 4 significant digits),
-CSV by pandas at full precision. Only PATH/tables/ is written; a running study's go to PATH/partial/tables/.
+CSV by pandas at full precision. Only PATH/tables/ is written; a running study's go to PATH/partial/tables/. A
+table edited there since export wrote it is not replaced without --force.
 """
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
 import pandas as pd
 
 from bioswim.errors import ConfigError
-from bioswim.records import write_atomic
+from bioswim.records import file_digest, write_atomic
 from bioswim.report import claim_cells, format_measured, study_tables
 from bioswim.study import StudyOutcome, study_outcome
 
@@ -31,6 +33,7 @@ UNICODE_LATEX = {  # the symbols bioswim's tables use, for pdfLaTeX (which has n
 }  # fmt: skip
 CLAIM_COLUMNS = ("claim", "kind", "figure", "paper value", "threshold", "measured (95% interval)", "runs", "verdict")
 TABLES = "tables"  # the folder the tables go to, inside the study folder
+EXPORTED = ".exported.json"  # in TABLES: the digest of each file export wrote, so an edited one is not replaced
 
 
 def claims_frame(claims: list[dict]) -> pd.DataFrame:
@@ -83,17 +86,43 @@ def latex(title: str, table: pd.DataFrame) -> str:
     return "".join(UNICODE_LATEX.get(character, character) for character in text) + "\n"
 
 
-def export_tables(study_dir: Path, table_format: str, out_dir: Path) -> list[Path]:
-    """Write the study's tables in table_format (latex or csv) into out_dir/tables/; return the files written."""
+def export_tables(study_dir: Path, table_format: str, out_dir: Path, force: bool = False) -> list[Path]:
+    """Write the study's tables in table_format (latex or csv) into out_dir/tables/; return the files written.
+
+    A file there that export did not write, or that changed since it did (a table edited for a paper), is kept
+    and the export refused unless `force`; export's own files are rewritten from the records.
+    """
     if table_format not in FORMATS:
         raise ConfigError(f"--tables {table_format}: allowed: {', '.join(FORMATS)}")
-    tables = export_frames(study_outcome(study_dir))
     folder = out_dir / TABLES
+    texts = {
+        folder / f"{name}{FORMATS[table_format]}": (
+            latex(title, table) if table_format == "latex" else table.to_csv(index=False, lineterminator="\n")
+        )
+        for name, (title, table) in export_frames(study_outcome(study_dir)).items()
+    }
+    written_before = exported_digests(folder)
+    if not force:
+        check_not_edited([path for path in texts if path.exists()], written_before)
     folder.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, (title, table) in tables.items():
-        path = folder / f"{name}{FORMATS[table_format]}"
-        text = latex(title, table) if table_format == "latex" else table.to_csv(index=False, lineterminator="\n")
-        write_atomic(path, text)
-        written.append(path)
-    return written
+    for path, text in texts.items():
+        write_atomic(path, text.encode())
+        written_before[path.name] = file_digest(path)
+    write_atomic(folder / EXPORTED, json.dumps(written_before, indent=1, sort_keys=True) + "\n")
+    return list(texts)
+
+
+def exported_digests(folder: Path) -> dict[str, str]:
+    """The digests of the files export wrote into folder, by name (none where it wrote none or lost its list)."""
+    try:
+        digests = json.loads((folder / EXPORTED).read_text())
+    except (OSError, ValueError):
+        return {}
+    return {str(k): str(v) for k, v in digests.items()} if isinstance(digests, dict) else {}
+
+
+def check_not_edited(existing: list[Path], written_before: dict[str, str]) -> None:
+    """Refuse to replace a file that export did not write, or that changed since it did."""
+    for path in existing:
+        if written_before.get(path.name) != file_digest(path):
+            raise ConfigError(f"{path} was not written by export or has changed since: kept; --force replaces it")

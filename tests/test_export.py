@@ -28,7 +28,7 @@ def study(finished_study, tmp_path):
 def test_csv_tables_hold_every_claim_with_its_verdict_and_the_study_s_own_table(study, capsys):
     assert main(["export", str(study), "--tables", "csv"]) == 0
     written = sorted(p.name for p in (study / "tables").iterdir())
-    assert written == ["claims.csv", "table_1_depth_control_measured.csv", "values.csv"]
+    assert written == [".exported.json", "claims.csv", "table_1_depth_control_measured.csv", "values.csv"]
     assert capsys.readouterr().out.count("tables/") == 3  # each file named on the console
     claims = pd.read_csv(study / "tables" / "claims.csv")
     recorded = json.loads((study / "claims.json").read_text())
@@ -77,3 +77,26 @@ def test_a_read_only_folder_gets_no_tables_and_one_line(study, monkeypatch, caps
     monkeypatch.setattr("bioswim.cli.os.access", lambda path, mode: False)
     assert main(["export", str(study), "--tables", "latex"]) == 2
     assert capsys.readouterr().err.count("\n") == 1 and not (study / "tables").exists()
+
+
+def test_a_table_edited_since_export_wrote_it_is_kept_unless_forced(study, capsys):
+    assert main(["export", str(study), "--tables", "csv"]) == 0
+    assert main(["export", str(study), "--tables", "csv"]) == 0  # its own files are rewritten from the records
+    claims = study / "tables" / "claims.csv"
+    claims.write_text("claim,verdict\nmy edit for the paper,holds\n")
+    capsys.readouterr()
+    assert main(["export", str(study), "--tables", "csv"]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and f"{claims} was not written by export" in error and "--force" in error
+    assert claims.read_text().startswith("claim,verdict\nmy edit")  # kept
+    assert main(["export", str(study), "--tables", "csv", "--force"]) == 0
+    assert "my edit" not in claims.read_text()
+
+
+def test_a_table_of_the_same_name_that_export_did_not_write_is_kept(study, capsys):
+    tables = study / "tables"
+    tables.mkdir()
+    (tables / "claims.tex").write_text("% my own table\n")
+    assert main(["export", str(study), "--tables", "latex"]) == 2
+    assert (tables / "claims.tex").read_text() == "% my own table\n"
+    assert sorted(p.name for p in tables.iterdir()) == ["claims.tex"]  # nothing else written either

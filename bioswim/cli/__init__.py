@@ -50,31 +50,7 @@ class OneLineParser(argparse.ArgumentParser):
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = OneLineParser(prog="bioswim", description=USAGE, formatter_class=argparse.RawTextHelpFormatter)
-    parser.add_argument("--version", action="version", version=f"bioswim {version('bioswim')}")
-    commands = parser.add_subparsers(dest="command", required=True)
-    listing = commands.add_parser("list", help="list the studies")
-    listing.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
-    listing.add_argument("pattern", nargs="?", default="", help="only studies whose line holds this (any case)")
-    commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
-    reproduce = commands.add_parser("reproduce", help="run every study (or those named) and write REPRODUCTION.md")
-    reproduce.add_argument("studies", nargs="*", help="study names (default: all) and optionally profile=NAME")
-    reproduce.add_argument("--outputs", type=Path, default=Path("outputs"), help="where the study folders go")
-    reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
-    reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
-    reproduce.add_argument("--force", action="store_true", help="replace finished runs whose config changed")
-    status = commands.add_parser("status", help="where a study folder stands: runs finished, running, left; time left")
-    status.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_droq")
-    report = commands.add_parser("report", help="rebuild a study folder's report from its records")
-    report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
-    export = commands.add_parser("export", help="write a study folder's tables as LaTeX or CSV into PATH/tables/")
-    export.add_argument("path", type=Path, help="the study folder, e.g. outputs/hexapod_terrain")
-    export.add_argument("--tables", required=True, metavar="latex|csv", help="the tables' format")
-    add_fit_parser(commands)
-    render = commands.add_parser("render", help="animate an evaluation episode of a run")
-    render.add_argument("run", type=Path, help="a run folder, e.g. outputs/fish_ppo/runs/algo=ppo,seed=0,...")
-    render.add_argument("--out", type=Path, help="a .gif or .mp4 file; default: RUN/episode.gif")
-    render.add_argument("--fps", type=float, default=25.0, help="frames per second (the episode is subsampled)")
+    parser = main_parser()
     try:
         if argv[:1] == ["run"]:
             args = run_parser().parse_intermixed_args(argv[1:])
@@ -96,7 +72,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             print("\n".join(study_status(args.path)))
             return 0
         if args.command == "export":
-            return export_command(args.path, args.tables)
+            return export_command(args.path, args.tables, args.force)
         if args.command == "render":
             return render_command(args.run, args.out, args.fps)
         if args.command == "fit":
@@ -127,6 +103,37 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt as stop:  # a command without a sweep (list, report, fit, render): no traceback
         print("bioswim: interrupted", file=sys.stderr)
         return 143 if isinstance(stop, Terminated) else 130
+
+
+def main_parser() -> argparse.ArgumentParser:
+    """The arguments of every command but `run` (run_parser has those): list, reproduce, status, report, ..."""
+    parser = OneLineParser(prog="bioswim", description=USAGE, formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"bioswim {version('bioswim')}")
+    commands = parser.add_subparsers(dest="command", required=True)
+    listing = commands.add_parser("list", help="list the studies")
+    listing.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
+    listing.add_argument("pattern", nargs="?", default="", help="only studies whose line holds this (any case)")
+    commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
+    reproduce = commands.add_parser("reproduce", help="run every study (or those named) and write REPRODUCTION.md")
+    reproduce.add_argument("studies", nargs="*", help="study names (default: all) and optionally profile=NAME")
+    reproduce.add_argument("--outputs", type=Path, default=Path("outputs"), help="where the study folders go")
+    reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
+    reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
+    reproduce.add_argument("--force", action="store_true", help="replace finished runs whose config changed")
+    status = commands.add_parser("status", help="where a study folder stands: runs finished, running, left; time left")
+    status.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_droq")
+    report = commands.add_parser("report", help="rebuild a study folder's report from its records")
+    report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")
+    export = commands.add_parser("export", help="write a study folder's tables as LaTeX or CSV into PATH/tables/")
+    export.add_argument("path", type=Path, help="the study folder, e.g. outputs/hexapod_terrain")
+    export.add_argument("--tables", required=True, metavar="latex|csv", help="the tables' format")
+    export.add_argument("--force", action="store_true", help="replace tables edited since export wrote them")
+    add_fit_parser(commands)
+    render = commands.add_parser("render", help="animate an evaluation episode of a run")
+    render.add_argument("run", type=Path, help="a run folder, e.g. outputs/fish_ppo/runs/algo=ppo,seed=0,...")
+    render.add_argument("--out", type=Path, help="a .gif or .mp4 file; default: RUN/episode.gif")
+    render.add_argument("--fps", type=float, default=25.0, help="frames per second (the episode is subsampled)")
+    return parser
 
 
 def one_line(text: str) -> str:
@@ -270,7 +277,7 @@ def report_command(path: Path) -> int:
     return 0 if outcome.all_ok() else 1
 
 
-def export_command(path: Path, table_format: str) -> int:
+def export_command(path: Path, table_format: str, force: bool) -> int:
     """Write a study folder's tables; a running study's go to PATH/partial/, a read-only folder gets none."""
     from bioswim.export import export_tables
     from bioswim.lock import lock_holder
@@ -281,7 +288,7 @@ def export_command(path: Path, table_format: str) -> int:
     out = path if holder is None else path / "partial"
     if holder is not None:
         print(f"bioswim: {path} is running (pid {holder}): its partial tables go to {out}/", file=sys.stderr)
-    for written in export_tables(path, table_format, out):
+    for written in export_tables(path, table_format, out, force):
         print(written)
     return 0
 

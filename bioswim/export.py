@@ -101,6 +101,11 @@ def export_tables(study_dir: Path, table_format: str, out_dir: Path, force: bool
         )
         for name, (title, table) in export_frames(study_outcome(study_dir)).items()
     }
+    if folder.exists() and not folder.is_dir():
+        raise ConfigError(f"{folder} is a file, not a folder for the tables: kept; move it and export again")
+    blocked = next((path for path in texts if path.is_dir()), None)
+    if blocked is not None:
+        raise ConfigError(f"{blocked} is a folder where a table goes: kept; move it and export again")
     written_before = exported_digests(folder)
     if not force:
         check_not_edited([path for path in texts if path.exists()], written_before)
@@ -124,5 +129,9 @@ def exported_digests(folder: Path) -> dict[str, str]:
 def check_not_edited(existing: list[Path], written_before: dict[str, str]) -> None:
     """Refuse to replace a file that export did not write, or that changed since it did."""
     for path in existing:
-        if written_before.get(path.name) != file_digest(path):
+        try:
+            same = path.is_file() and written_before.get(path.name) == file_digest(path)
+        except OSError:  # unreadable: not known to be export's own
+            same = False
+        if not same:
             raise ConfigError(f"{path} was not written by export or has changed since: kept; --force replaces it")

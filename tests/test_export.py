@@ -100,3 +100,16 @@ def test_a_table_of_the_same_name_that_export_did_not_write_is_kept(study, capsy
     assert main(["export", str(study), "--tables", "latex"]) == 2
     assert (tables / "claims.tex").read_text() == "% my own table\n"
     assert sorted(p.name for p in tables.iterdir()) == ["claims.tex"]  # nothing else written either
+
+
+@pytest.mark.parametrize("blocking", ["tables", "tables/claims.csv"])
+def test_a_folder_or_file_in_the_way_of_the_tables_is_kept_with_one_line(study, capsys, blocking):
+    in_the_way = study / blocking
+    if blocking == "tables":
+        in_the_way.write_text("not a folder\n")
+    else:
+        (in_the_way / "inside").mkdir(parents=True)
+    assert main(["export", str(study), "--tables", "csv"]) == 2
+    assert main(["export", str(study), "--tables", "csv", "--force"]) == 2  # --force replaces tables, not these
+    assert capsys.readouterr().err.count("\n") == 2
+    assert in_the_way.is_file() if blocking == "tables" else (in_the_way / "inside").is_dir()

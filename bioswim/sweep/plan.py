@@ -269,7 +269,12 @@ def _check_study_folder(path: Path, study: str) -> None:
                 f"hydra.sweep.dir={path} is the study folder of {owner}: give {study} a folder of its own"
             )
         return
-    others = sorted(entry.name for entry in path.iterdir() if entry.name not in BEFORE_PLAN)
+    try:
+        others = sorted(entry.name for entry in path.iterdir() if entry.name not in BEFORE_PLAN)
+    except OSError as error:
+        raise ConfigError(
+            f"hydra.sweep.dir={path}: cannot be read ({error.strerror}): give a folder you can write"
+        ) from None
     if others:
         raise ConfigError(
             f"hydra.sweep.dir={path} holds files but is not a study folder (no {PLAN}; it holds {others[0]!r}"

@@ -34,6 +34,13 @@ profiles:
       algo.hyperparameters.gradient_steps: 2
       algo.hyperparameters.learning_starts: 100
       evaluate.frequencies_hz: [0.5, 1.4, 3.0]
+  long:
+    description: DroQ's own schedule at 5× the budget, long enough for its entropy coefficient to fall (docs/studies/fish_droq.md), the robot's protocol at Φ = 30°, 3 seeds; about 65 minutes a run two at a time
+    sweep:
+      task: [swim_speed_robot_rl]
+      task.amplitude_deg: [30]
+    overrides:
+      algo.total_steps: 17500
 claims:
   - id: learns_to_oscillate
     text: In the robot's episodes DroQ learns a steady stroke, each seed within 50% of the best square-wave frequency

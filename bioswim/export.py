@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from bioswim.errors import ConfigError
-from bioswim.records import file_digest, write_atomic
+from bioswim.records import bytes_digest, file_digest, write_atomic
 from bioswim.report import claim_cells, format_measured, study_tables
 from bioswim.study import StudyOutcome, study_outcome
 
@@ -95,14 +95,14 @@ def export_tables(study_dir: Path, table_format: str, out_dir: Path, force: bool
     if table_format not in FORMATS:
         raise ConfigError(f"--tables {table_format}: allowed: {', '.join(FORMATS)}")
     folder = out_dir / TABLES
+    if folder.exists() and not folder.is_dir():
+        raise ConfigError(f"{folder} is a file, not a folder for the tables: kept; move it and export again")
     texts = {
         folder / f"{name}{FORMATS[table_format]}": (
             latex(title, table) if table_format == "latex" else table.to_csv(index=False, lineterminator="\n")
         )
         for name, (title, table) in export_frames(study_outcome(study_dir)).items()
     }
-    if folder.exists() and not folder.is_dir():
-        raise ConfigError(f"{folder} is a file, not a folder for the tables: kept; move it and export again")
     blocked = next((path for path in texts if path.is_dir()), None)
     if blocked is not None:
         raise ConfigError(f"{blocked} is a folder where a table goes: kept; move it and export again")
@@ -111,8 +111,9 @@ def export_tables(study_dir: Path, table_format: str, out_dir: Path, force: bool
         check_not_edited([path for path in texts if path.exists()], written_before)
     folder.mkdir(parents=True, exist_ok=True)
     for path, text in texts.items():
-        write_atomic(path, text.encode())
-        written_before[path.name] = file_digest(path)
+        data = text.encode()
+        write_atomic(path, data)
+        written_before[path.name] = bytes_digest(data)
     write_atomic(folder / EXPORTED, json.dumps(written_before, indent=1, sort_keys=True) + "\n")
     return list(texts)
 

@@ -105,9 +105,14 @@ def write_result(run_dir: Path, result: dict[str, Any]) -> None:
     write_atomic(run_dir / RESULT, json.dumps(record, indent=1, sort_keys=True) + "\n")
 
 
+def bytes_digest(data: bytes) -> str:
+    """A short digest of some bytes (a file's, before or after they are written)."""
+    return hashlib.sha256(data).hexdigest()[:16]
+
+
 def file_digest(path: Path) -> str:
     """A short digest of a file's bytes."""
-    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+    return bytes_digest(path.read_bytes())
 
 
 def record_checksum(record: dict[str, Any]) -> str:

@@ -86,7 +86,7 @@ class StudyRunner:
 
     def run(self, overrides: list[str], command: list[str], plan: SweepPlan | None = None) -> tuple[StudyOutcome, Path]:
         """Plan (unless given the plan), lock the study folder, run the sweep, record provenance, aggregate."""
-        plan = plan or self.plan(overrides)
+        plan = self.plan(overrides) if plan is None else plan
         with study_lock(plan.sweep_dir):
             self.refuse_to_replace(plan)
             settle_stale_runs(plan.sweep_dir, plan.run_names, self.rerun_stale)

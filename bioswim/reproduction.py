@@ -1,17 +1,60 @@
-"""outputs/REPRODUCTION.md: a scoreboard of papers × verdicts, then every study's claims and departures."""
+"""What `bioswim reproduce` is asked (studies, profiles, a launcher), and outputs/REPRODUCTION.md: the scoreboard."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from bioswim.errors import ConfigError
 from bioswim.papers import title
 from bioswim.provenance import now
 from bioswim.report import claims_table, deviations_section, tally
 from bioswim.sweep.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
 
 REPRODUCTION = "REPRODUCTION.md"
-# the four papers (../shared/seeds/): file → title (the hexapod paper's text has none: its subject stands in)
+LAUNCHER_PREFIXES = ("hydra/launcher=", "hydra.launcher.")  # overrides that choose and size every study's launcher
+ALLOWED = (
+    "study names, profile=NAME, STUDY.profile=NAME (that study's profile), "
+    "hydra/launcher=NAME and hydra.launcher.KEY=VALUE (every study's launcher)"
+)
+
+
+@dataclass
+class ReproductionRequest:
+    """What `bioswim reproduce` was asked to run: which studies, at which profiles, through which launcher."""
+
+    names: list[str] = field(default_factory=list)  # the studies named (none: every study)
+    profile: str = "full"  # the profile of every study not named in study_profiles
+    study_profiles: dict[str, str] = field(default_factory=dict)  # study → its own profile
+    launcher: list[str] = field(default_factory=list)  # Hydra's launcher overrides, given to every study
+
+    def profile_of(self, study: str) -> str:
+        """The profile a study runs at."""
+        return self.study_profiles.get(study, self.profile)
+
+
+def read_request(words: list[str]) -> ReproductionRequest:
+    """The words after `bioswim reproduce` sorted into studies, profiles and launcher overrides."""
+    read = ReproductionRequest()
+    for word in words:
+        key, equals, value = word.partition("=")
+        if word.startswith(LAUNCHER_PREFIXES):
+            read.launcher.append(word)
+        elif not equals:
+            read.names.append(word)
+        elif key != "profile" and not key.endswith(".profile"):
+            raise ConfigError(f"reproduce takes {ALLOWED}; got {word}")
+        elif not value:
+            raise ConfigError(f"{key}=: give a profile name (full, smoke, or one a study declares)")
+        elif key == "profile":
+            read.profile = value
+        else:
+            read.study_profiles[key.removesuffix(".profile")] = value
+    outside = sorted(set(read.study_profiles) - set(read.names)) if read.names else []
+    if outside:
+        raise ConfigError(f"{outside[0]}.profile=...: {outside[0]} is not among the studies named; name it too")
+    return read
 
 
 def figure_for(spec: StudySpec, paper_figure: str) -> str | None:
@@ -49,25 +92,30 @@ def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Pa
     ]
     for paper in papers:
         rows = [r for r in results if r["spec"].paper == paper]
-        names = ", ".join(f"`{r['spec'].name}`" for r in rows)
+        names = ", ".join(f"`{r['spec'].name}`" + own_profile(r, profile) for r in rows)
         scores = f"{tally_of(rows, 'paper')} | {tally_of(rows, 'bioswim')}"
         lines.append(f"| `{paper}` | {title(paper)} | {names} | {scores} |")
     for paper in papers:
         lines += ["", f"## `{paper}`: {title(paper)}"]
         rows = [r for r in results if r["spec"].paper == paper]
         for result in rows:
-            lines += study_section(result, outputs)
+            lines += study_section(result, outputs, profile)
         deviations = {(d.config, d.key): d for r in rows for d in r["deviations"]}
         lines += ["", f"### Where the models of `{paper}` depart from the paper", ""]
         lines += deviations_section(list(deviations.values()))[2:]
     return "\n".join(lines) + "\n"
 
 
-def study_section(result: dict[str, Any], outputs: Path) -> list[str]:
-    """One study's claims (the paper's, then bioswim's) with a figure link each."""
+def own_profile(result: dict[str, Any], profile: str) -> str:
+    """' (profile cpu)' for a study run at another profile than the document's, else nothing."""
+    return "" if result["profile"] == profile else f" (profile `{result['profile']}`)"
+
+
+def study_section(result: dict[str, Any], outputs: Path, profile: str) -> list[str]:
+    """One study's claims (the paper's, then bioswim's) with a figure link each; its profile if not the document's."""
     spec, folder = result["spec"], Path(result["folder"])
     relative = folder.relative_to(outputs) if folder.is_relative_to(outputs) else folder
-    lines = ["", f"### `{spec.name}`: {spec.description} ({spec.figure})", ""]
+    lines = ["", f"### `{spec.name}`{own_profile(result, profile)}: {spec.description} ({spec.figure})", ""]
     lines += [f"{result['counts']}, in `{relative}` ([report]({relative}/report.md))."]
     links = {}
     for claim in result["claims"]:

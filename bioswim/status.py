@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
+from typing import NamedTuple
 
 import yaml
 
@@ -37,39 +39,68 @@ def study_status(study_dir: Path) -> list[str]:
     progress = {name: run_progress(runs / name) for name in started}
     for name in started:
         doing = "running" if holder is not None else "stopped (a rerun resumes it)"
-        lines.append(f"  {doing}: {name}{progress[name][1]}")
+        lines.append(f"  {doing}: {name}{progress[name].text}")
     lines += [f"  failed: {name}: {results[name].get('error', '')}" for name in failed]
     lines += [f"  corrupt: {name}: {problem} (left: a rerun runs it again)" for name, problem in corrupt.items()]
-    lines.append(time_left(finished, left + len(running) - sum(p[0] for p in progress.values())))
+    known = {n: r["wall_s"] for n, r in results.items() if r in finished and isinstance(r["wall_s"], int | float)}
+    known |= {name: p.total_s for name, p in progress.items() if p.total_s is not None}
+    pending = {name: progress[name].done if name in progress else 0.0 for name, r in results.items() if r is None}
+    lines.append(time_left(known, pending))
     return lines
 
 
-def run_progress(run_dir: Path) -> tuple[float, str]:
-    """A started run's share done (0 without a checkpoint), and its checkpoint's env steps of its budget."""
+class Progress(NamedTuple):
+    """A started run's share done, its whole wall-clock at that pace (None: no checkpoint), and a line's tail."""
+
+    done: float
+    total_s: float | None
+    text: str
+
+
+def run_progress(run_dir: Path) -> Progress:
+    """A started run's share done (0 without a checkpoint), its pace, and its checkpoint's env steps of its budget."""
     if not (run_dir / checkpoint.FOLDER / checkpoint.MANIFEST).is_file():
-        return 0.0, ""
+        return Progress(0.0, None, "")
     steps = checkpoint.env_steps(run_dir)
     try:
         budget = int(yaml.safe_load((run_dir / CONFIG).read_text())["algo"]["total_steps"])
     except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError):
-        return 0.0, f": checkpoint at {steps:,} env steps"
+        return Progress(0.0, None, f": checkpoint at {steps:,} env steps")
     done = steps / budget
     elapsed = (run_dir / checkpoint.FOLDER / checkpoint.MANIFEST).stat().st_mtime - (run_dir / CONFIG).stat().st_mtime
-    rest = f", about {as_duration(elapsed * (1 - done) / done)} more at its pace" if done > 0 else ""
-    return done, f": checkpoint at {steps:,} of {budget:,} env steps ({done:.0%}){rest}"
+    if done <= 0 or elapsed <= 0:
+        return Progress(done, None, f": checkpoint at {steps:,} of {budget:,} env steps ({done:.0%})")
+    rest = f", about {as_duration(elapsed * (1 - done) / done)} more at its pace"
+    return Progress(done, elapsed / done, f": checkpoint at {steps:,} of {budget:,} env steps ({done:.0%}){rest}")
 
 
-def time_left(finished: list[dict], runs_left: float) -> str:
-    """The time left at the finished runs' mean wall-clock, one run at a time."""
-    if runs_left <= 0:
+def swept_values(run_name: str) -> set[str]:
+    """A run folder's name as its `key=value` parts, the seed left out (`algo=sac,seed=0` → {'algo=sac'})."""
+    return {part for part in re.split(r",(?=[^,=]+=)", run_name) if not part.startswith("seed=")}
+
+
+def like_runs_seconds(name: str, known: dict[str, float]) -> float:
+    """The mean wall-clock of the known runs that share the most swept values with this one."""
+    shared = {other: len(swept_values(name) & swept_values(other)) for other in known}
+    most = max(shared.values())
+    alike = [known[other] for other, count in shared.items() if count == most]
+    return sum(alike) / len(alike)
+
+
+def time_left(known: dict[str, float], pending: dict[str, float]) -> str:
+    """The time left one run at a time: each run left (its share done) at the mean of the known runs most like it.
+
+    `known` holds the finished runs' wall-clock and the running runs' at their pace.
+    """
+    if not pending:
         return "  nothing left to run"
-    seconds = [r["wall_s"] for r in finished if isinstance(r.get("wall_s"), int | float)]
-    if not seconds:
+    if not known:
         return "  no run has finished yet: no estimate of the time left"
-    mean = sum(seconds) / len(seconds)
+    seconds = sum(like_runs_seconds(name, known) * (1.0 - done) for name, done in pending.items())
+    runs = sum(1.0 - done for done in pending.values())
     return (
-        f"  about {as_duration(mean * runs_left)} left: {runs_left:.1f} runs at the finished runs' mean of "
-        f"{as_duration(mean)}, one at a time"
+        f"  about {as_duration(seconds)} left, one run at a time: {runs:.1f} runs, each at the mean wall-clock of "
+        "the runs (finished, or running at their pace) that share the most swept values with it"
     )
 
 

@@ -30,6 +30,7 @@ from bioswim.records import (
     settle_stale_runs,
     write_atomic,
 )
+from bioswim.reproduction import ReproductionRequest
 from bioswim.study import StudyOutcome, aggregate
 from bioswim.sweep.plan import SweepPlan, folder_name, plan_sweep
 from bioswim.sweep.study_spec import list_studies, load_study
@@ -145,23 +146,25 @@ class StudyRunner:
             raise ConfigError(str(error).replace(sweep_dir, named)) from None
 
     def reproduce(
-        self, names: list[str], profile: str, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]
+        self, asked: ReproductionRequest, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]
     ) -> tuple[list[dict], bool]:
-        """Run the named studies (default: every one) at a profile, each into outputs/: their results, all ok."""
+        """Run the studies asked for (default: every one), each at its profile into outputs/: their results, all ok."""
         known = list_studies(self.config_dirs)
-        unknown = [name for name in names if name not in known]
+        unknown = [name for name in [*asked.names, *asked.study_profiles] if name not in known]
         if unknown:
             raise ConfigError(f"unknown study {unknown[0]!r}; allowed: {', '.join(known)}")
-        specs = [load_study(known[name]) for name in (names or known)]
-        missing = [s.name for s in specs if profile != "full" and profile not in s.profiles]
-        if missing:
-            raise ConfigError(f"profile={profile}: study {missing[0]} has no such profile; name the studies that do")
+        specs = [load_study(known[name]) for name in (asked.names or known)]
+        for spec in specs:
+            profile = asked.profile_of(spec.name)
+            if profile != "full" and profile not in spec.profiles:
+                named = f"{spec.name}.profile" if spec.name in asked.study_profiles else "profile"
+                raise ConfigError(
+                    f"{named}={profile}: study {spec.name} has no such profile (it has: full, "
+                    f"{', '.join(spec.profiles)}); name the studies that do"
+                )
         if outputs.exists() and not outputs.is_dir():
             raise ConfigError(f"--outputs {outputs}: a file, not a folder for the study folders")
-        every_overrides = [
-            [f"study={s.name}", f"profile={profile}", f"hydra.sweep.dir={outputs / folder_name(s.name, profile)}"]
-            for s in specs
-        ]
+        every_overrides = [self.reproduce_overrides(spec.name, asked, outputs) for spec in specs]
         plans = [self.reproduce_plan(overrides, outputs) for overrides in every_overrides]  # all checked first
         results, all_ok = [], True
         for spec, overrides, plan in zip(specs, every_overrides, plans, strict=True):
@@ -171,6 +174,7 @@ class StudyRunner:
             results.append(
                 {
                     "spec": spec,
+                    "profile": asked.profile_of(spec.name),
                     "folder": study_dir,
                     "claims": outcome.claims,
                     "counts": outcome.counts_text(),
@@ -178,6 +182,13 @@ class StudyRunner:
                 }
             )
         return results, all_ok
+
+    @staticmethod
+    def reproduce_overrides(study: str, asked: ReproductionRequest, outputs: Path) -> list[str]:
+        """One study's overrides under reproduce: the study, its profile, its folder in outputs/, the launcher."""
+        profile = asked.profile_of(study)
+        folder = outputs / folder_name(study, profile)
+        return [f"study={study}", f"profile={profile}", f"hydra.sweep.dir={folder}", *asked.launcher]
 
 
 def stopped_by_full_disk(plan: SweepPlan, error: OSError) -> DiskFull:

@@ -1,7 +1,15 @@
 """`bioswim reproduce`: every study at a profile, then outputs/REPRODUCTION.md, paper by paper."""
 
+import json
+
+import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
+
 from bioswim.cli import main
+from bioswim.errors import ConfigError
 from bioswim.papers import papers
+from bioswim.reproduction import read_request
 from bioswim.sweep.study_spec import list_studies, load_study
 
 
@@ -40,3 +48,57 @@ def test_reproduce_checks_every_study_before_it_runs_the_first(tmp_path, capsys)
     assert sorted(path.name for path in tmp_path.iterdir()) == ["fish_ppo-smoke"]  # fish_speed did not run
     assert main(["reproduce", "fish_speed", "--outputs", str(tmp_path / "fish_ppo-smoke")]) == 2
     assert "--outputs" in capsys.readouterr().err
+
+
+def test_reproduce_gives_one_study_its_own_profile_and_every_study_the_launcher(tmp_path, capsys):
+    words = ["hexapod_depth", "fish_speed", "profile=smoke", "hexapod_depth.profile=full", "hydra.launcher.n_jobs=2"]
+    assert main(["reproduce", *words, "--outputs", str(tmp_path)]) == 0
+    assert sorted(path.name for path in tmp_path.iterdir()) == ["REPRODUCTION.md", "fish_speed-smoke", "hexapod_depth"]
+    for folder, profile in (("fish_speed-smoke", "smoke"), ("hexapod_depth", "full")):
+        sweep = json.loads((tmp_path / folder / "sweep.json").read_text())
+        assert sweep["profile"] == profile and "hydra.launcher.n_jobs=2" in sweep["command"]
+    text = (tmp_path / "REPRODUCTION.md").read_text()
+    assert "### `hexapod_depth` (profile `full`):" in text and "### `fish_speed`:" in text
+    assert "`hexapod_depth` (profile `full`) |" in text  # the scoreboard says it too
+    capsys.readouterr()
+
+
+def test_reproduce_words_are_sorted_into_studies_profiles_and_launcher():
+    launcher = ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]
+    asked = read_request(["a", "b.profile=cpu", "b", "profile=smoke", *launcher])
+    assert asked.names == ["a", "b"] and asked.launcher == launcher
+    assert (asked.profile_of("a"), asked.profile_of("b")) == ("smoke", "cpu")
+    assert read_request(["fish_drqv2.profile=cpu"]).profile_of("fish_drqv2") == "cpu"  # every study, one at cpu
+    assert read_request([]).profile_of("fish_speed") == "full"
+
+
+@pytest.mark.parametrize(
+    ("words", "named"),
+    [
+        (["seed=3"], "got seed=3"),
+        (["profile="], "profile=: give a profile name"),
+        (["fish_speed", "fish_drqv2.profile=cpu"], "fish_drqv2 is not among the studies named"),
+        (["hydra.sweep.dir=elsewhere"], "got hydra.sweep.dir=elsewhere"),  # each study's folder is --outputs'
+    ],
+)
+def test_reproduce_refuses_other_words_in_one_line(words, named, tmp_path, capsys):
+    assert main(["reproduce", *words, "--outputs", str(tmp_path)]) == 2
+    error = capsys.readouterr().err
+    assert error.startswith("bioswim: error: ") and named in error and error.count("\n") == 1
+    assert not any(tmp_path.iterdir())
+
+
+@given(key=st.text(alphabet="abcdefghij_.", min_size=1, max_size=12), value=st.text(min_size=1, max_size=8))
+def test_any_other_key_is_refused(key, value):
+    assume(key != "profile" and not key.endswith(".profile") and not key.startswith("hydra.launcher."))
+    with pytest.raises(ConfigError, match="reproduce takes study names"):
+        read_request([f"{key}={value}"])
+
+
+def test_a_study_profile_it_lacks_is_named_by_its_key(tmp_path, capsys):
+    assert main(["reproduce", "fish_speed.profile=cpu", "--outputs", str(tmp_path)]) == 2
+    error = capsys.readouterr().err
+    assert "fish_speed.profile=cpu: study fish_speed has no such profile (it has: full, smoke)" in error
+    assert main(["reproduce", "no_such.profile=cpu", "--outputs", str(tmp_path)]) == 2
+    assert "unknown study 'no_such'" in capsys.readouterr().err
+    assert not any(tmp_path.iterdir())

@@ -12,6 +12,7 @@ from bioswim.cli import main
 from bioswim.learn.checkpoint import FOLDER, MANIFEST
 from bioswim.lock import lock_holder, study_lock
 from bioswim.records import write_result
+from bioswim.status import as_duration, like_runs_seconds, time_left
 
 STUDY = ["study=fish_speed", "profile=smoke"]
 
@@ -49,10 +50,22 @@ def test_status_counts_finished_failed_running_and_left_runs(study, capsys):
     assert lines[0].endswith(f"running (pid {os.getpid()}): 9 runs: 6 finished, 1 failed, 1 running, 1 left")
     assert f"  running: {first.name}: checkpoint at 10 env steps" in lines
     assert f"  failed: {second.name}: ValueError: bad" in lines
-    assert "left: 2.0 runs at the finished runs' mean of" in lines[-1]  # one left, one running
+    assert "left, one run at a time: 2.0 runs, each at the mean wall-clock" in lines[-1]  # one left, one running
     assert lock_holder(study) is None
     assert main(["status", str(study)]) == 0
     assert "not running" in capsys.readouterr().out.splitlines()[0]
+
+
+def test_time_left_counts_each_run_at_the_runs_most_like_it():
+    known = {"algo=ppo,seed=0,task=a": 10.0, "algo=sac,seed=0,task=a": 1000.0, "algo=sac,seed=0,task=b": 1200.0}
+    pending = {"algo=ppo,seed=1,task=b": 0.0, "algo=sac,seed=1,task=a": 0.5, "algo=droq,seed=0,task=c": 0.0}
+    assert like_runs_seconds("algo=ppo,seed=1,task=a", known) == 10.0  # both values shared: that run alone
+    assert like_runs_seconds("algo=ppo,seed=1,task=b", known) == 605.0  # one value each: a tie, their mean
+    assert like_runs_seconds("algo=droq,seed=0,task=c", known) == pytest.approx(2210.0 / 3)  # none alike: all
+    assert time_left(known, pending).startswith(f"  about {as_duration(605.0 + 500.0 + 2210.0 / 3)} left")
+    assert like_runs_seconds("algo=x,frequencies=[1,2],seed=0", {"algo=x,frequencies=[1,2],seed=1": 5.0}) == 5.0
+    assert time_left(known, {}) == "  nothing left to run"
+    assert "no estimate" in time_left({}, pending)
 
 
 def test_status_of_a_folder_that_is_no_study_is_exit_2(tmp_path, capsys):

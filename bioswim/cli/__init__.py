@@ -21,7 +21,8 @@ USAGE = """\
 bioswim list [PATTERN]                     the studies (those matching PATTERN), with their paper and figure
 bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
 bioswim run ... --dry-run | --cfg job      the sweep's runs and what would happen; the first job's config
-bioswim reproduce [STUDY ...] [profile=P]  run every study (or those named), write outputs/REPRODUCTION.md
+bioswim reproduce [STUDY ...] [profile=P] [STUDY.profile=P] [hydra.launcher.n_jobs=N]
+                                           run every study (or those named), write outputs/REPRODUCTION.md
 bioswim status PATH                        runs finished, failed, running and left in a study folder; time left
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
 bioswim export PATH --tables latex|csv     write the study's tables (claims, values, its own) to PATH/tables/
@@ -115,7 +116,9 @@ def main_parser() -> argparse.ArgumentParser:
     listing.add_argument("pattern", nargs="?", default="", help="only studies whose line holds this (any case)")
     commands.add_parser("run", help="run a study (bioswim run --help)", add_help=False)
     reproduce = commands.add_parser("reproduce", help="run every study (or those named) and write REPRODUCTION.md")
-    reproduce.add_argument("studies", nargs="*", help="study names (default: all) and optionally profile=NAME")
+    reproduce.add_argument(
+        "studies", nargs="*", help="study names (default: all), profile=P, STUDY.profile=P, hydra.launcher.KEY=V"
+    )
     reproduce.add_argument("--outputs", type=Path, default=Path("outputs"), help="where the study folders go")
     reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
     reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
@@ -238,19 +241,14 @@ def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str], 
 def reproduce_command(
     words: list[str], outputs: Path, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False
 ) -> int:
-    """Run the named studies (default: every one) at a profile, skipping finished runs; write REPRODUCTION.md."""
+    """Run the named studies (default: every one) at their profiles, skipping finished runs; write REPRODUCTION.md."""
     from bioswim.records import write_atomic
-    from bioswim.reproduction import REPRODUCTION, render_reproduction
+    from bioswim.reproduction import REPRODUCTION, read_request, render_reproduction
     from bioswim.study_runner import StudyRunner
 
-    profiles = [w.split("=", 1)[1] for w in words if w.startswith("profile=")]
-    names = [w for w in words if not w.startswith("profile=")]
-    bad = next((name for name in names if "=" in name), None)
-    if bad is not None:
-        raise ConfigError(f"reproduce takes study names and profile=NAME; got {bad}")
-    profile = profiles[-1] if profiles else "full"
-    results, all_ok = StudyRunner(config_dirs, rerun_stale, force).reproduce(names, profile, outputs, print_outcome)
-    write_atomic(outputs / REPRODUCTION, render_reproduction(results, profile, outputs))
+    asked = read_request(words)
+    results, all_ok = StudyRunner(config_dirs, rerun_stale, force).reproduce(asked, outputs, print_outcome)
+    write_atomic(outputs / REPRODUCTION, render_reproduction(results, asked.profile, outputs))
     print(f"\nreproduction: {outputs / REPRODUCTION}")
     return 0 if all_ok else 1
 

@@ -76,6 +76,47 @@ def test_random_shift_replicates_the_padding_at_the_edges():
     assert (5, 5) in sizes and (1, 1) in sizes and (0, 0) in sizes  # widest replication: the 4 px of padding
 
 
+def padded_crops(images: torch.Tensor, pad: int) -> torch.Tensor:
+    """The random shift as DrQ-v2's paper states it: pad by edge replication, crop at a random corner per image."""
+    _, _, height, width = images.shape
+    padded = torch.nn.functional.pad(images.float(), (pad, pad, pad, pad), mode="replicate")
+    corners = torch.randint(0, 2 * pad + 1, (len(images), 2)).tolist()
+    return torch.stack([padded[i, :, top : top + height, left : left + width] for i, (top, left) in enumerate(corners)])
+
+
+@pytest.mark.parametrize("dtype", [torch.uint8, torch.float32])
+def test_random_shift_takes_the_crops_of_the_padded_images_from_the_same_draws(dtype):
+    images = torch.randint(0, 256, (32, 9, 21, 17)).to(dtype)
+    torch.manual_seed(3)
+    expected = padded_crops(images, 4)
+    torch.manual_seed(3)
+    shifted = random_shift(images, 4)
+    assert shifted.dtype == dtype and shifted.is_contiguous(memory_format=torch.channels_last)
+    assert torch.equal(shifted.float(), expected)
+
+
+def test_the_update_on_uint8_crops_equals_the_one_on_padded_float_crops():
+    """The shift gathered from the uint8 images and the encoder's in-place scaling change no number of the update."""
+    model = drqv2()
+    fill(model)
+    data = model.replay_buffer.sample(16)
+    torch.manual_seed(5)
+    loss, features = model.critic_loss(data)
+    torch.manual_seed(5)
+    crops = padded_crops(data.observations, model.shift_pad)
+    reference = model.encoder.cnn(crops.contiguous(memory_format=torch.channels_last) / 255.0 - 0.5)
+    with torch.no_grad():
+        next_crops = padded_crops(data.next_observations, model.shift_pad)
+        next_features = model.encoder.cnn(next_crops.contiguous(memory_format=torch.channels_last) / 255.0 - 0.5)
+        discounts = model.gamma if data.discounts is None else data.discounts
+        target = model.td_target(next_features, data.rewards, data.dones, discounts)
+    assert torch.equal(features, reference)
+    first, second = model.critic(reference, data.actions)
+    expected = torch.nn.functional.mse_loss(first, target) + torch.nn.functional.mse_loss(second, target)
+    assert torch.equal(loss, expected)
+    assert data.observations.dtype == torch.uint8  # the shift and the encoder read the buffer's own images
+
+
 def test_n_step_targets_by_hand_with_an_episode_end_and_a_time_limit_inside():
     gamma = 0.9
     model = drqv2(gamma=gamma, buffer_size=100)

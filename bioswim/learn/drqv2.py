@@ -44,11 +44,20 @@ def make_drqv2_env(vec_env: VecEnv, frames: int = 3) -> VecEnv:
 
 
 def random_shift(images: th.Tensor, pad: int) -> th.Tensor:
-    """Each image (N, C, H, W) moved by its own random integer shift in [−pad, pad] px per axis, edges replicated."""
-    _, _, height, width = images.shape
-    padded = functional.pad(images, (pad, pad, pad, pad), mode="replicate")
-    corners = th.randint(0, 2 * pad + 1, (len(images), 2)).tolist()  # top-left corner of each crop of padded
-    return th.stack([padded[i, :, top : top + height, left : left + width] for i, (top, left) in enumerate(corners)])
+    """Each image (N, C, H, W) moved by its own random integer shift in [−pad, pad] px per axis, edges replicated.
+
+    The crops of the images padded by `pad` px of edge replication, gathered pixel by pixel (all C channels of
+    a pixel at once) with clamped indices, in the images' own dtype and without a padded copy; the result is
+    laid out channels-last, as the encoder reads it.
+    """
+    count, channels, height, width = images.shape
+    corners = th.randint(0, 2 * pad + 1, (count, 2))  # top-left corner of each crop of the padded images
+    rows = (corners[:, :1] - pad + th.arange(height)).clamp_(0, height - 1)
+    columns = (corners[:, 1:] - pad + th.arange(width)).clamp_(0, width - 1)
+    pixels = images.permute(0, 2, 3, 1).reshape(-1, channels)  # one row of C values per pixel
+    first = th.arange(count)[:, None, None] * (height * width)
+    taken = (first + rows[:, :, None] * width + columns[:, None, :]).view(-1)
+    return pixels.index_select(0, taken).view(count, height, width, channels).permute(0, 3, 1, 2)
 
 
 def noisy_action(mean: th.Tensor, std: float, clip: float | None = None) -> th.Tensor:
@@ -74,14 +83,15 @@ class DrQv2Encoder(BaseFeaturesExtractor):
         super().__init__(observation_space, channels * height * width)
         layers: list[nn.Module] = []
         for stride in strides:
-            layers += [nn.Conv2d(in_channels, channels, KERNEL, stride=stride), nn.ReLU()]
+            layers += [nn.Conv2d(in_channels, channels, KERNEL, stride=stride), nn.ReLU(inplace=True)]
             in_channels = channels
         self.cnn = nn.Sequential(*layers, nn.Flatten())
 
     def forward(self, observations: th.Tensor) -> th.Tensor:
         """Flat features of a batch (N, C, H, W) of raw pixel values (any dtype; not divided by 255 before)."""
-        # channels-last memory: about 1.5× faster convolutions on a CPU (oneDNN)
-        return self.cnn(observations.contiguous(memory_format=th.channels_last).float() / 255.0 - 0.5)
+        # one float copy, channels-last (about 1.5× faster convolutions on a CPU, oneDNN), scaled in place
+        pixels = observations.to(th.float32, memory_format=th.channels_last, copy=True)
+        return self.cnn(pixels.div_(255.0).sub_(0.5))
 
 
 def trunk(features_dim: int, feature_dim: int) -> nn.Sequential:
@@ -306,6 +316,10 @@ class DrQv2(OffPolicyAlgorithm):
         self.policy.noise_std = self.noise_std(self.num_timesteps)
         return super().predict(observation, state, episode_start, deterministic)
 
+    def shift_images(self, images: th.Tensor) -> th.Tensor:
+        """DrQ-v2's augmentation of a batch of stacked frames: `random_shift` by up to `shift_pad` px."""
+        return random_shift(images, self.shift_pad)
+
     def td_target(
         self, next_features: th.Tensor, rewards: th.Tensor, dones: th.Tensor, discounts: th.Tensor | float
     ) -> th.Tensor:
@@ -316,9 +330,9 @@ class DrQv2(OffPolicyAlgorithm):
 
     def critic_loss(self, data: ReplayBufferSamples) -> tuple[th.Tensor, th.Tensor]:
         """Both critics' squared TD errors on randomly shifted obs and next obs; also the encoded (shifted) obs."""
-        features = self.encoder(random_shift(data.observations.float(), self.shift_pad))
+        features = self.encoder(self.shift_images(data.observations))
         with th.no_grad():
-            next_features = self.encoder(random_shift(data.next_observations.float(), self.shift_pad))
+            next_features = self.encoder(self.shift_images(data.next_observations))
             discounts = self.gamma if data.discounts is None else data.discounts
             target = self.td_target(next_features, data.rewards, data.dones, discounts)
         first, second = self.critic(features, data.actions)

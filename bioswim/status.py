@@ -15,10 +15,27 @@ from bioswim.records import CONFIG, PLAN, loaded_result, read_plan
 from bioswim.wording import counted
 
 
+def folder_status(path: Path) -> list[str]:
+    """A study folder's lines; for a folder of study folders (reproduce's --outputs), each study's first and last."""
+    if (path / PLAN).is_file():
+        return study_status(path)
+    try:
+        studies = sorted(folder for folder in path.iterdir() if (folder / PLAN).is_file()) if path.is_dir() else []
+    except OSError as error:
+        raise ConfigError(f"{path}: cannot be read ({error.strerror})") from None
+    if not studies:
+        raise ConfigError(
+            f"{path}: not a study folder (no {PLAN}) nor a folder of study folders; run a study into it first"
+        )
+    lines = [f"{path}: {counted(len(studies), 'study folder')}"]
+    for folder in studies:
+        first, *_, last = study_status(folder)
+        lines += [f"{folder.name}/: {first}", f"  {last.strip()}"]
+    return lines
+
+
 def study_status(study_dir: Path) -> list[str]:
     """Lines that say where the study folder stands, for `bioswim status`."""
-    if not (Path(study_dir) / PLAN).is_file():
-        raise ConfigError(f"{study_dir}: not a study folder (no {PLAN}); run a study into it first")
     plan = read_plan(Path(study_dir))
     names = plan["runs"]
     runs = Path(study_dir) / "runs"

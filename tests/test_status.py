@@ -73,6 +73,31 @@ def test_status_of_a_folder_that_is_no_study_is_exit_2(tmp_path, capsys):
     assert "not a study folder" in capsys.readouterr().err
 
 
+def test_status_of_a_folder_of_study_folders_gives_each_study_its_counts_and_time_left(study, capsys):
+    outputs = study.parent
+    (outputs / "notes").mkdir()  # a folder that is no study is left out
+    shutil.copytree(study, outputs / "again")
+    (outputs / "again" / "runs" / runs_of(study)[0].name / "result.json").unlink()
+    assert main(["status", str(outputs)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == f"{outputs}: 2 study folders"
+    assert lines[1].startswith("again/: fish_speed (profile smoke), not running: 9 runs: 8 finished")
+    assert lines[2].startswith("  about ") and lines[4] == "  nothing left to run"
+
+
+def test_status_of_a_folder_that_cannot_be_listed_is_one_line(tmp_path, monkeypatch, capsys):
+    listing = Path.iterdir
+
+    def refused(path: Path):
+        if path == tmp_path:
+            raise PermissionError(13, "Permission denied", str(path))
+        return listing(path)
+
+    monkeypatch.setattr(Path, "iterdir", refused)
+    assert main(["status", str(tmp_path)]) == 2
+    assert capsys.readouterr().err == f"bioswim: error: {tmp_path}: cannot be read (Permission denied)\n"
+
+
 def test_report_on_a_running_study_writes_its_partial_report_apart(study, capsys):
     before = {path: path.read_bytes() for path in study.rglob("*") if path.is_file() and path.name != ".bioswim.lock"}
     (runs_of(study)[0] / "result.json").unlink()

@@ -1,4 +1,4 @@
-"""Test session set-up: headless MuJoCo (EGL), and the `hydra_conf` fixture for tests that compose configs.
+"""Test session set-up: headless MuJoCo (EGL), the `hydra_conf` fixture (composing configs), `unlistable`.
 
 MUJOCO_GL is set here so that it holds even when a test module imports mujoco before bioswim.
 """
@@ -6,6 +6,8 @@ MUJOCO_GL is set here so that it holds even when a test module imports mujoco be
 import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+from pathlib import Path
 
 import pytest
 from hydra import initialize_config_dir
@@ -21,3 +23,19 @@ def hydra_conf():
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         yield GlobalHydra.instance().config_loader()
     GlobalHydra.instance().clear()
+
+
+@pytest.fixture
+def unlistable(monkeypatch):
+    """A function that makes a folder refuse to be listed (Path.iterdir: permission denied), as for a non-root user."""
+    listing = Path.iterdir
+
+    def refuse(folder: Path) -> None:
+        def refused(path: Path):
+            if path == folder:
+                raise PermissionError(13, "Permission denied", str(path))
+            return listing(path)
+
+        monkeypatch.setattr(Path, "iterdir", refused)
+
+    return refuse

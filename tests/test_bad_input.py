@@ -326,19 +326,12 @@ def test_a_folder_left_by_a_sweep_stopped_before_its_plan_is_taken(tmp_path: Pat
     assert "9 runs into" in result.stdout
 
 
-def test_a_folder_that_cannot_be_listed_is_one_line(tmp_path: Path, monkeypatch, capsys) -> None:
+def test_a_folder_that_cannot_be_listed_is_one_line(tmp_path: Path, unlistable, capsys) -> None:
     from bioswim.cli import main
 
     locked = tmp_path / "locked"
     locked.mkdir()
-    listing = Path.iterdir
-
-    def refused(path: Path):
-        if path == locked:
-            raise PermissionError(13, "Permission denied", str(path))
-        return listing(path)
-
-    monkeypatch.setattr(Path, "iterdir", refused)
+    unlistable(locked)
     assert main(["run", "study=fish_speed", f"hydra.sweep.dir={locked}", "--dry-run"]) == 2
     error = capsys.readouterr().err
     assert error.count("\n") == 1 and "cannot be read (Permission denied)" in error

@@ -85,15 +85,8 @@ def test_status_of_a_folder_of_study_folders_gives_each_study_its_counts_and_tim
     assert lines[2].startswith("  about ") and lines[4] == "  nothing left to run"
 
 
-def test_status_of_a_folder_that_cannot_be_listed_is_one_line(tmp_path, monkeypatch, capsys):
-    listing = Path.iterdir
-
-    def refused(path: Path):
-        if path == tmp_path:
-            raise PermissionError(13, "Permission denied", str(path))
-        return listing(path)
-
-    monkeypatch.setattr(Path, "iterdir", refused)
+def test_status_of_a_folder_that_cannot_be_listed_is_one_line(tmp_path, unlistable, capsys):
+    unlistable(tmp_path)
     assert main(["status", str(tmp_path)]) == 2
     assert capsys.readouterr().err == f"bioswim: error: {tmp_path}: cannot be read (Permission denied)\n"
 

@@ -35,7 +35,7 @@ def folder_status(path: Path) -> list[str]:
 
 
 def study_status(study_dir: Path) -> list[str]:
-    """Lines that say where the study folder stands, for `bioswim status`."""
+    """Lines that say where a study folder (one with a sweep.json) stands, for `bioswim status`."""
     plan = read_plan(Path(study_dir))
     names = plan["runs"]
     runs = Path(study_dir) / "runs"
@@ -59,7 +59,8 @@ def study_status(study_dir: Path) -> list[str]:
         lines.append(f"  {doing}: {name}{progress[name].text}")
     lines += [f"  failed: {name}: {results[name].get('error', '')}" for name in failed]
     lines += [f"  corrupt: {name}: {problem} (left: a rerun runs it again)" for name, problem in corrupt.items()]
-    known = {n: r["wall_s"] for n, r in results.items() if r in finished and isinstance(r["wall_s"], int | float)}
+    known = {n: r.get("wall_s") for n, r in results.items() if r is not None and r["status"] == "ok"}
+    known = {name: seconds for name, seconds in known.items() if isinstance(seconds, int | float)}
     known |= {name: p.total_s for name, p in progress.items() if p.total_s is not None}
     pending = {name: progress[name].done if name in progress else 0.0 for name, r in results.items() if r is None}
     lines.append(time_left(known, pending))

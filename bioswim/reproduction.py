@@ -49,6 +49,8 @@ def read_request(words: list[str]) -> ReproductionRequest:
             raise ConfigError(f"{key}=: give a profile name (full, smoke, or one a study declares)")
         elif key == "profile":
             read.profile = value
+        elif key == ".profile":
+            raise ConfigError(f"{word}: name the study, STUDY.profile={value}")
         else:
             read.study_profiles[key.removesuffix(".profile")] = value
     outside = sorted(set(read.study_profiles) - set(read.names)) if read.names else []

@@ -230,7 +230,7 @@ def check_launcher_overrides(hydra_overrides: list[str]) -> None:
     constructor = import_target(target).__init__
     allowed = sorted(set(inspect.signature(constructor).parameters) - {"self"})
     try:
-        types = typing.get_type_hints(constructor)
+        types = typing.get_type_hints(constructor, include_extras=True)
     except (NameError, TypeError):  # an annotation that does not resolve: check the keys only
         types = {}
     for line in (line for line in hydra_overrides if line.startswith("hydra.launcher.")):
@@ -243,9 +243,21 @@ def check_launcher_overrides(hydra_overrides: list[str]) -> None:
         value = parse_override(line).value()
         try:
             TypeAdapter(annotation, config=ConfigDict(arbitrary_types_allowed=True)).validate_python(value, strict=True)
-        except ValidationError:
-            shown = getattr(annotation, "__name__", str(annotation))
-            raise ConfigError(f"hydra.launcher.{key}={value!r}: expected {shown} (launcher {name})") from None
+        except ValidationError as error:
+            raise ConfigError(
+                f"hydra.launcher.{key}={value!r}: {allowed_text(annotation, error)} (launcher {name})"
+            ) from None
+
+
+def allowed_text(annotation: typing.Any, error: Exception) -> str:
+    """What a launcher's key allows, from its annotation and pydantic's error: 'expected int', or its bound."""
+    problem = error.errors()[0]  # type: ignore[attr-defined]
+    if problem["type"] in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
+        return problem["msg"][0].lower() + problem["msg"][1:]
+    if problem["type"] == "value_error":
+        return problem["msg"].removeprefix("Value error, ")
+    base = typing.get_args(annotation)[0] if typing.get_origin(annotation) is typing.Annotated else annotation
+    return f"expected {getattr(base, '__name__', str(base))}"
 
 
 def searchpath_dirs(overrides: list[str]) -> list[Path]:

@@ -126,6 +126,15 @@ OVERRIDE_CASES = {
         ["run folder name", "255"],
     ),
     "launcher_value_of_the_wrong_type": (["study=fish_speed", "hydra.launcher.n_jobs=abc"], ["n_jobs", "expected int"]),
+    "no_workers": (["study=fish_speed", "hydra.launcher.n_jobs=0"], ["n_jobs=0", "greater than or equal to 1"]),
+    "no_joblib_workers": (
+        ["study=fish_speed", "hydra/launcher=joblib", "hydra.launcher.n_jobs=0"],
+        ["n_jobs=0", "0 workers", "−1 for one per core"],
+    ),
+    "negative_progress_interval": (
+        ["study=fish_speed", "hydra.launcher.progress_every_s=-1"],
+        ["progress_every_s=-1", "greater than or equal to 0"],
+    ),
     "unknown_launcher_key": (
         ["study=fish_speed", "hydra/launcher=joblib", "hydra.launcher.njobs=2"],
         ["unknown key hydra.launcher.njobs", "joblib", "n_jobs"],

@@ -78,7 +78,8 @@ def test_reproduce_words_are_sorted_into_studies_profiles_and_launcher():
         (["seed=3"], "got seed=3"),
         (["profile="], "profile=: give a profile name"),
         (["fish_speed", "fish_drqv2.profile=cpu"], "fish_drqv2 is not among the studies named"),
-        (["hydra.sweep.dir=elsewhere"], "got hydra.sweep.dir=elsewhere"),  # each study's folder is --outputs'
+        (["hydra.sweep.dir=elsewhere"], "got hydra.sweep.dir=elsewhere"),
+        ([".profile=cpu"], ".profile=cpu: name the study, STUDY.profile=cpu"),  # each study's folder is --outputs'
     ],
 )
 def test_reproduce_refuses_other_words_in_one_line(words, named, tmp_path, capsys):

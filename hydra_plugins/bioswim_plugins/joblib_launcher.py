@@ -22,12 +22,13 @@ import time
 import uuid
 from collections.abc import Iterator, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 from hydra.core.singleton import Singleton
 from hydra.core.utils import JobReturn, setup_globals
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf
+from pydantic import AfterValidator, Field
 
 from bioswim.config import CONF_DIR
 from bioswim.sweep.compose import JobComposer, parse_all
@@ -133,18 +134,26 @@ def workers_started(hydra_overrides: Sequence[str]) -> Iterator[set[int]]:
         thread.join()
 
 
+def joblib_workers(n_jobs: int) -> int:
+    """The n_jobs joblib reads (N workers, or −1 for every core, −2 all but one, ...): anything but 0."""
+    if n_jobs == 0:
+        raise ValueError("0 workers: give N ≥ 1, or −1 for one per core (−2 all but one, ...)")
+    return n_jobs
+
+
 class JoblibLauncher(ContextLauncher):
     """The jobs in chunks on joblib's worker processes; their results in launch order."""
 
     warm_up = staticmethod(workers_started)  # bioswim's StudyRunner holds it open while it validates the jobs
 
     def __init__(
-        self, n_jobs: int = -1, backend: str = "loky", chunks_per_worker: int = 4, verbose: int = 0,
-        progress_every_s: float = 2.0,
+        self, n_jobs: Annotated[int, AfterValidator(joblib_workers)] = -1, backend: str = "loky",
+        chunks_per_worker: Annotated[int, Field(ge=1)] = 4, verbose: int = 0,
+        progress_every_s: Annotated[float, Field(ge=0)] = 2.0,
     ) -> None:  # fmt: skip
         self.n_jobs = n_jobs
         self.backend = backend
-        self.chunks_per_worker = max(1, int(chunks_per_worker))
+        self.chunks_per_worker = int(chunks_per_worker)
         self.verbose = verbose
         self.progress_every_s = progress_every_s
 

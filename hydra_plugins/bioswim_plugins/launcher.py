@@ -23,12 +23,14 @@ import time
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
+from typing import Annotated
 
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.utils import JobReturn, JobRuntime, JobStatus, _save_config, env_override, setup_globals
 from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict, read_write
+from pydantic import Field
 
 from bioswim.errors import ConfigError, is_full_disk
 from bioswim.sweep.compose import JobComposer
@@ -57,9 +59,11 @@ class ContextLauncher(Launcher):
 class LocalLauncher(ContextLauncher):
     """Sequential in-process launcher; Hydra composes once per set of config-group choices."""
 
-    def __init__(self, progress_every_s: float = 2.0, n_jobs: int = 1) -> None:
+    def __init__(
+        self, progress_every_s: Annotated[float, Field(ge=0)] = 2.0, n_jobs: Annotated[int, Field(ge=1)] = 1
+    ) -> None:
         self.progress_every_s = progress_every_s
-        self.n_jobs = max(1, int(n_jobs))
+        self.n_jobs = int(n_jobs)
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
         """Run every job in turn; print a progress line every few seconds."""

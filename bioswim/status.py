@@ -29,7 +29,11 @@ def folder_status(path: Path) -> list[str]:
         )
     lines = [f"{path}: {counted(len(studies), 'study folder')}"]
     for folder in studies:
-        first, *_, last = study_status(folder)
+        try:
+            first, *_, last = study_status(folder)
+        except ConfigError as error:  # one unreadable record: said on its line, the other studies still listed
+            lines.append(f"{folder.name}/: {error}")
+            continue
         lines += [f"{folder.name}/: {first}", f"  {last.strip()}"]
     return lines
 

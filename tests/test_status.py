@@ -83,6 +83,11 @@ def test_status_of_a_folder_of_study_folders_gives_each_study_its_counts_and_tim
     assert lines[0] == f"{outputs}: 2 study folders"
     assert lines[1].startswith("again/: fish_speed (profile smoke), not running: 9 runs: 8 finished")
     assert lines[2].startswith("  about ") and lines[4] == "  nothing left to run"
+    (outputs / "again" / "sweep.json").write_text("{not json")
+    assert main(["status", str(outputs)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1].startswith("again/: ") and "not a bioswim sweep record" in lines[1]
+    assert lines[2].startswith("study/: fish_speed (profile smoke)")  # the other study still listed
 
 
 def test_status_of_a_folder_that_cannot_be_listed_is_one_line(tmp_path, unlistable, capsys):

@@ -103,3 +103,14 @@ def test_a_study_profile_it_lacks_is_named_by_its_key(tmp_path, capsys):
     assert main(["reproduce", "no_such.profile=cpu", "--outputs", str(tmp_path)]) == 2
     assert "unknown study 'no_such'" in capsys.readouterr().err
     assert not any(tmp_path.iterdir())
+
+
+@given(words=st.lists(st.text(max_size=20), max_size=6))
+def test_any_words_are_read_or_refused_with_a_config_error(words):
+    try:
+        asked = read_request(words)
+    except ConfigError:
+        return  # refused: the CLI prints it on one line, exit 2
+    assert set(asked.study_profiles) <= set(asked.names) or not asked.names
+    assert all("=" not in name for name in asked.names) and all(asked.study_profiles.values()) and asked.profile
+    assert all(word.startswith(("hydra/launcher=", "hydra.launcher.")) for word in asked.launcher)

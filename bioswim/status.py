@@ -67,7 +67,7 @@ def study_status(study_dir: Path) -> list[str]:
     known = {name: seconds for name, seconds in known.items() if isinstance(seconds, int | float)}
     known |= {name: p.total_s for name, p in progress.items() if p.total_s is not None}
     pending = {name: progress[name].done if name in progress else 0.0 for name, r in results.items() if r is None}
-    lines.append(time_left(known, pending))
+    lines.append(time_left(known, pending, workers_of(plan)))
     return lines
 
 
@@ -109,10 +109,22 @@ def like_runs_seconds(name: str, known: dict[str, float]) -> float:
     return sum(alike) / len(alike)
 
 
-def time_left(known: dict[str, float], pending: dict[str, float]) -> str:
+def workers_of(plan: dict) -> int:
+    """The worker processes the sweep's command asked for (`hydra.launcher.n_jobs=N`; 1 when it did not say)."""
+    asked = [
+        word.split("=", 1)[1] for word in plan.get("command", []) if str(word).startswith("hydra.launcher.n_jobs=")
+    ]
+    try:
+        return max(1, int(asked[-1])) if asked else 1
+    except ValueError:
+        return 1
+
+
+def time_left(known: dict[str, float], pending: dict[str, float], workers: int = 1) -> str:
     """The time left one run at a time: each run left (its share done) at the mean of the known runs most like it.
 
-    `known` holds the finished runs' wall-clock and the running runs' at their pace.
+    `known` holds the finished runs' wall-clock and the running runs' at their pace; with several workers, the
+    time with that many runs at once too (the runs' wall-clock was measured side by side, so it is divided).
     """
     if not pending:
         return "  nothing left to run"
@@ -120,9 +132,10 @@ def time_left(known: dict[str, float], pending: dict[str, float]) -> str:
         return "  no run has finished yet: no estimate of the time left"
     seconds = sum(like_runs_seconds(name, known) * (1.0 - done) for name, done in pending.items())
     runs = sum(1.0 - done for done in pending.values())
+    together = f" (about {as_duration(seconds / workers)} at its {workers} workers)" if workers > 1 else ""
     return (
-        f"  about {as_duration(seconds)} left, one run at a time: {runs:.1f} runs, each at the mean wall-clock of "
-        "the runs (finished, or running at their pace) that share the most swept values with it"
+        f"  about {as_duration(seconds)} left, one run at a time{together}: {runs:.1f} runs, each at the mean "
+        "wall-clock of the runs (finished, or running at their pace) that share the most swept values with it"
     )
 
 

@@ -12,7 +12,7 @@ from bioswim.cli import main
 from bioswim.learn.checkpoint import FOLDER, MANIFEST
 from bioswim.lock import lock_holder, study_lock
 from bioswim.records import write_result
-from bioswim.status import as_duration, like_runs_seconds, time_left
+from bioswim.status import as_duration, like_runs_seconds, time_left, workers_of
 
 STUDY = ["study=fish_speed", "profile=smoke"]
 
@@ -64,6 +64,12 @@ def test_time_left_counts_each_run_at_the_runs_most_like_it():
     assert like_runs_seconds("algo=droq,seed=0,task=c", known) == pytest.approx(2210.0 / 3)  # none alike: all
     assert time_left(known, pending).startswith(f"  about {as_duration(605.0 + 500.0 + 2210.0 / 3)} left")
     assert like_runs_seconds("algo=x,frequencies=[1,2],seed=0", {"algo=x,frequencies=[1,2],seed=1": 5.0}) == 5.0
+    assert time_left(known, pending, 2).startswith(
+        f"  about {as_duration(605.0 + 500.0 + 2210.0 / 3)} left, one run at a time "
+        f"(about {as_duration((605.0 + 500.0 + 2210.0 / 3) / 2)} at its 2 workers)"
+    )
+    assert workers_of({"command": ["bioswim", "run", "hydra.launcher.n_jobs=4"]}) == 4
+    assert workers_of({"command": ["hydra.launcher.n_jobs=x"]}) == workers_of({}) == 1
     assert time_left(known, {}) == "  nothing left to run"
     assert "no estimate" in time_left({}, pending)
 

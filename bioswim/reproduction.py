@@ -113,12 +113,27 @@ def own_profile(result: dict[str, Any], profile: str) -> str:
     return "" if result["profile"] == profile else f" (profile `{result['profile']}`)"
 
 
+def short_commit(commit: str) -> str:
+    """A commit as git abbreviates it (7 hex digits), '+dirty' kept; 'unknown' or 'not recorded' as they are."""
+    sha, plus, dirty = commit.partition("+")
+    is_hex = len(sha) == 40 and all(digit in "0123456789abcdef" for digit in sha)
+    return sha[:7] + plus + dirty if is_hex else commit
+
+
+def made_by(commits: dict[str, list[str]]) -> str:
+    """', made at `c3980e0`' (or at several commits, with each one's runs) for a study's finished runs."""
+    if len(commits) <= 1:
+        return "".join(f", made at `{short_commit(commit)}`" for commit in commits)
+    return ", made at " + ", ".join(f"`{short_commit(commit)}` ({len(runs)})" for commit, runs in commits.items())
+
+
 def study_section(result: dict[str, Any], outputs: Path, profile: str) -> list[str]:
     """One study's claims (the paper's, then bioswim's) with a figure link each; its profile if not the document's."""
     spec, folder = result["spec"], Path(result["folder"])
     relative = folder.relative_to(outputs) if folder.is_relative_to(outputs) else folder
     lines = ["", f"### `{spec.name}`{own_profile(result, profile)}: {spec.description} ({spec.figure})", ""]
-    lines += [f"{result['counts']}, in `{relative}` ([report]({relative}/report.md))."]
+    made = made_by(result.get("commits", {}))
+    lines += [f"{result['counts']}{made}, in `{relative}` ([report]({relative}/report.md))."]
     links = {}
     for claim in result["claims"]:
         figure = figure_for(spec, claim["figure"])

@@ -179,6 +179,7 @@ class StudyRunner:
                     "claims": outcome.claims,
                     "counts": outcome.counts_text(),
                     "deviations": outcome.deviations,
+                    "commits": outcome.commits,
                 }
             )
         return results, all_ok

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from bioswim.cli import main
 from bioswim.errors import ConfigError
 from bioswim.papers import papers
-from bioswim.reproduction import read_request
+from bioswim.reproduction import made_by, read_request, short_commit
 from bioswim.sweep.study_spec import list_studies, load_study
 
 
@@ -22,6 +22,7 @@ def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, 
         assert (tmp_path / f"{name}-smoke" / "summary.csv").is_file()
         assert f"### `{name}`" in text
         assert all(f"| {claim.id}: " in text for claim in load_study(path).claims)
+    assert text.count(", made at `") == len(list_studies())  # each study names the commit of its runs
     assert text.startswith("# Smoke run of the four papers' studies (checks that the pipeline runs;")
     first_table = text.split("\n\n")[2]
     assert first_table.startswith("| paper | title | studies | the paper's claims | bioswim's checks |")
@@ -114,3 +115,12 @@ def test_any_words_are_read_or_refused_with_a_config_error(words):
     assert set(asked.study_profiles) <= set(asked.names) or not asked.names
     assert all("=" not in name for name in asked.names) and all(asked.study_profiles.values()) and asked.profile
     assert all(word.startswith(("hydra/launcher=", "hydra.launcher.")) for word in asked.launcher)
+
+
+def test_each_study_says_which_commits_made_its_runs():
+    sha = "c3980e0184e6812685f0f426371276e248ec80a0"
+    assert short_commit(sha) == "c3980e0" and short_commit(sha + "+dirty") == "c3980e0+dirty"
+    assert short_commit("not recorded") == "not recorded" and short_commit("unknown") == "unknown"
+    assert made_by({}) == ""
+    assert made_by({sha: ["a", "b"]}) == ", made at `c3980e0`"
+    assert made_by({sha: ["a"], "not recorded": ["b", "c"]}) == ", made at `c3980e0` (1), `not recorded` (2)"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 from typing import NamedTuple
@@ -20,7 +21,7 @@ def folder_status(path: Path) -> list[str]:
     if (path / PLAN).is_file():
         return study_status(path)
     try:
-        studies = sorted(folder for folder in path.iterdir() if (folder / PLAN).is_file()) if path.is_dir() else []
+        studies = sorted(folder for folder in path.iterdir() if has_plan(folder)) if path.is_dir() else []
     except OSError as error:
         raise ConfigError(f"{path}: cannot be read ({error.strerror})") from None
     if not studies:
@@ -36,6 +37,14 @@ def folder_status(path: Path) -> list[str]:
             continue
         lines += [f"{folder.name}/: {first}", f"  {last.strip()}"]
     return lines
+
+
+def has_plan(folder: Path) -> bool:
+    """Whether a folder holds a sweep.json; a folder this user may not enter (a root-owned lost+found) holds none."""
+    try:
+        return (folder / PLAN).is_file()
+    except OSError:
+        return False
 
 
 def study_status(study_dir: Path) -> list[str]:
@@ -80,20 +89,28 @@ class Progress(NamedTuple):
 
 
 def run_progress(run_dir: Path) -> Progress:
-    """A started run's share done (0 without a checkpoint), its pace, and its checkpoint's env steps of its budget."""
+    """A started run's share done (0 without a checkpoint), its pace, and its checkpoint's env steps of its budget.
+
+    The pace is the checkpoint's own wall-clock (its earlier attempts' seconds included) over its share done.
+    """
     if not (run_dir / checkpoint.FOLDER / checkpoint.MANIFEST).is_file():
         return Progress(0.0, None, "")
-    steps = checkpoint.env_steps(run_dir)
+    try:
+        steps, seconds = checkpoint.env_steps(run_dir), checkpoint.wall_seconds(run_dir)
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return Progress(0.0, None, ": its checkpoint's manifest cannot be read")
     try:
         budget = int(yaml.safe_load((run_dir / CONFIG).read_text())["algo"]["total_steps"])
     except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError):
+        budget = 0
+    if budget <= 0:
         return Progress(0.0, None, f": checkpoint at {steps:,} env steps")
-    done = steps / budget
-    elapsed = (run_dir / checkpoint.FOLDER / checkpoint.MANIFEST).stat().st_mtime - (run_dir / CONFIG).stat().st_mtime
-    if done <= 0 or elapsed <= 0:
-        return Progress(done, None, f": checkpoint at {steps:,} of {budget:,} env steps ({done:.0%})")
-    rest = f", about {as_duration(elapsed * (1 - done) / done)} more at its pace"
-    return Progress(done, elapsed / done, f": checkpoint at {steps:,} of {budget:,} env steps ({done:.0%}){rest}")
+    done = min(max(steps / budget, 0.0), 1.0)
+    shown = f": checkpoint at {steps:,} of {budget:,} env steps ({done:.0%})"
+    if done <= 0 or seconds <= 0:
+        return Progress(done, None, shown)
+    rest = f", about {as_duration(seconds * (1 - done) / done)} more at its pace"
+    return Progress(done, seconds / done, shown + rest)
 
 
 def swept_values(run_name: str) -> set[str]:
@@ -110,14 +127,17 @@ def like_runs_seconds(name: str, known: dict[str, float]) -> float:
 
 
 def workers_of(plan: dict) -> int:
-    """The worker processes the sweep's command asked for (`hydra.launcher.n_jobs=N`; 1 when it did not say)."""
-    asked = [
-        word.split("=", 1)[1] for word in plan.get("command", []) if str(word).startswith("hydra.launcher.n_jobs=")
-    ]
+    """The worker processes of the sweep's command: its n_jobs=N (joblib's −1 every core), joblib's default, or 1."""
+    command = plan.get("command")
+    words = [str(word) for word in command] if isinstance(command, list) else []
+    key = "hydra.launcher.n_jobs="
+    asked = [word.removeprefix(key) for word in words if word.startswith(key)]
+    cores = os.cpu_count() or 1
     try:
-        return max(1, int(asked[-1])) if asked else 1
+        n_jobs = int(asked[-1]) if asked else (-1 if "hydra/launcher=joblib" in words else 1)
     except ValueError:
         return 1
+    return max(1, n_jobs if n_jobs > 0 else cores + 1 + n_jobs)
 
 
 def time_left(known: dict[str, float], pending: dict[str, float], workers: int = 1) -> str:
@@ -130,9 +150,10 @@ def time_left(known: dict[str, float], pending: dict[str, float], workers: int =
         return "  nothing left to run"
     if not known:
         return "  no run has finished yet: no estimate of the time left"
-    seconds = sum(like_runs_seconds(name, known) * (1.0 - done) for name, done in pending.items())
-    runs = sum(1.0 - done for done in pending.values())
-    together = f" (about {as_duration(seconds / workers)} at its {workers} workers)" if workers > 1 else ""
+    each = [like_runs_seconds(name, known) * (1.0 - done) for name, done in pending.items()]
+    seconds, runs = sum(each), sum(1.0 - done for done in pending.values())
+    side_by_side = max(seconds / min(workers, len(each)), max(each))  # no sooner than its longest run left
+    together = f" (about {as_duration(side_by_side)} at its {workers} workers)" if workers > 1 else ""
     return (
         f"  about {as_duration(seconds)} left, one run at a time{together}: {runs:.1f} runs, each at the mean "
         "wall-clock of the runs (finished, or running at their pace) that share the most swept values with it"

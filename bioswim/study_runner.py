@@ -155,13 +155,8 @@ class StudyRunner:
             raise ConfigError(f"unknown study {unknown[0]!r}; allowed: {', '.join(known)}")
         specs = [load_study(known[name]) for name in (asked.names or known)]
         for spec in specs:
-            profile = asked.profile_of(spec.name)
-            if profile != "full" and profile not in spec.profiles:
-                named = f"{spec.name}.profile" if spec.name in asked.study_profiles else "profile"
-                raise ConfigError(
-                    f"{named}={profile}: study {spec.name} has no such profile (it has: full, "
-                    f"{', '.join(spec.profiles)}); name the studies that do"
-                )
+            key = f"{spec.name}.profile" if spec.name in asked.study_profiles else "profile"
+            spec.require_profile(asked.profile_of(spec.name), key)
         if outputs.exists() and not outputs.is_dir():
             raise ConfigError(f"--outputs {outputs}: a file, not a folder for the study folders")
         every_overrides = [self.reproduce_overrides(spec.name, asked, outputs) for spec in specs]

@@ -85,14 +85,27 @@ def padded_crops(images: torch.Tensor, pad: int) -> torch.Tensor:
 
 
 @pytest.mark.parametrize("dtype", [torch.uint8, torch.float32])
-def test_random_shift_takes_the_crops_of_the_padded_images_from_the_same_draws(dtype):
-    images = torch.randint(0, 256, (32, 9, 21, 17)).to(dtype)
+@pytest.mark.parametrize(
+    ("shape", "pad"), [((32, 9, 21, 17), 4), ((5, 3, 1, 1), 3), ((4, 2, 3, 5), 7), ((3, 1, 6, 6), 0)]
+)
+def test_random_shift_takes_the_crops_of_the_padded_images_from_the_same_draws(dtype, shape, pad):
+    images = torch.randint(0, 256, shape).to(dtype)
+    before = images.clone()
     torch.manual_seed(3)
-    expected = padded_crops(images, 4)
+    expected = padded_crops(images, pad)  # pads wider than the image too: replication repeats the edge
     torch.manual_seed(3)
-    shifted = random_shift(images, 4)
+    shifted = random_shift(images, pad)
     assert shifted.dtype == dtype and shifted.is_contiguous(memory_format=torch.channels_last)
-    assert torch.equal(shifted.float(), expected)
+    assert torch.equal(shifted.float(), expected) and torch.equal(images, before)
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_random_shift_on_a_gpu_takes_the_same_crops():
+    images = torch.randint(0, 256, (8, 9, 12, 10), dtype=torch.uint8)
+    torch.manual_seed(4)
+    expected = random_shift(images, 4)
+    torch.manual_seed(4)
+    assert torch.equal(random_shift(images.cuda(), 4).cpu(), expected)
 
 
 def test_the_update_on_uint8_crops_equals_the_one_on_padded_float_crops():
@@ -115,6 +128,10 @@ def test_the_update_on_uint8_crops_equals_the_one_on_padded_float_crops():
     expected = torch.nn.functional.mse_loss(first, target) + torch.nn.functional.mse_loss(second, target)
     assert torch.equal(loss, expected)
     assert data.observations.dtype == torch.uint8  # the shift and the encoder read the buffer's own images
+    pixels = torch.randint(0, 256, (2, *model.observation_space.shape)).float()
+    unchanged = pixels.clone()
+    model.encoder(pixels)
+    assert torch.equal(pixels, unchanged)  # the in-place scaling works on the encoder's own copy
 
 
 def test_n_step_targets_by_hand_with_an_episode_end_and_a_time_limit_inside():

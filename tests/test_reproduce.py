@@ -100,7 +100,7 @@ def test_any_other_key_is_refused(key, value):
 def test_a_study_profile_it_lacks_is_named_by_its_key(tmp_path, capsys):
     assert main(["reproduce", "fish_speed.profile=cpu", "--outputs", str(tmp_path)]) == 2
     error = capsys.readouterr().err
-    assert "fish_speed.profile=cpu: study fish_speed has no such profile (it has: full, smoke)" in error
+    assert "fish_speed.profile=cpu: study fish_speed has no such profile; allowed: full, smoke" in error
     assert main(["reproduce", "no_such.profile=cpu", "--outputs", str(tmp_path)]) == 2
     assert "unknown study 'no_such'" in capsys.readouterr().err
     assert not any(tmp_path.iterdir())

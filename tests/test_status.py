@@ -12,7 +12,7 @@ from bioswim.cli import main
 from bioswim.learn.checkpoint import FOLDER, MANIFEST
 from bioswim.lock import lock_holder, study_lock
 from bioswim.records import write_result
-from bioswim.status import as_duration, like_runs_seconds, time_left, workers_of
+from bioswim.status import as_duration, like_runs_seconds, run_progress, time_left, workers_of
 
 STUDY = ["study=fish_speed", "profile=smoke"]
 
@@ -70,8 +70,35 @@ def test_time_left_counts_each_run_at_the_runs_most_like_it():
     )
     assert workers_of({"command": ["bioswim", "run", "hydra.launcher.n_jobs=4"]}) == 4
     assert workers_of({"command": ["hydra.launcher.n_jobs=x"]}) == workers_of({}) == 1
+    assert workers_of({"command": None}) == workers_of({"command": 5}) == 1  # a hand-edited sweep.json
+    cores = os.cpu_count()
+    assert workers_of({"command": ["hydra/launcher=joblib"]}) == workers_of({"command": ["hydra.launcher.n_jobs=-1"]})
+    assert workers_of({"command": ["hydra/launcher=joblib"]}) == cores
+    one_left = time_left({"algo=a,seed=0": 1000.0}, {"algo=a,seed=1": 0.0, "algo=a,seed=2": 0.9}, 8)
+    assert f"(about {as_duration(1000.0)} at its 8 workers)" in one_left  # no sooner than its longest run left
     assert time_left(known, {}) == "  nothing left to run"
     assert "no estimate" in time_left({}, pending)
+
+
+@pytest.mark.parametrize(
+    ("manifest", "budget", "shown"),
+    [
+        ({"env_steps": 500, "wall_s": 100.0}, 1000, ": checkpoint at 500 of 1,000 env steps (50%), about 100 s more"),
+        ({"env_steps": 5000, "wall_s": 100.0}, 1000, ": checkpoint at 5,000 of 1,000 env steps (100%), about 0 s"),
+        ({"env_steps": 500, "wall_s": 100.0}, 0, ": checkpoint at 500 env steps"),
+        ("{not json", 1000, ": its checkpoint's manifest cannot be read"),
+        ({"wall_s": 1.0}, 1000, ": its checkpoint's manifest cannot be read"),
+    ],
+)
+def test_a_run_progress_reads_its_checkpoint_pace_or_says_what_it_cannot(tmp_path, manifest, budget, shown):
+    (tmp_path / FOLDER).mkdir()
+    text = manifest if isinstance(manifest, str) else json.dumps(manifest)
+    (tmp_path / FOLDER / MANIFEST).write_text(text)
+    (tmp_path / "config.yaml").write_text(f"algo: {{total_steps: {budget}}}\n")
+    progress = run_progress(tmp_path)
+    assert progress.text.startswith(shown) and 0.0 <= progress.done <= 1.0
+    if manifest == {"env_steps": 500, "wall_s": 100.0} and budget:
+        assert progress.total_s == 200.0  # the checkpoint's own seconds (earlier attempts too) over its share
 
 
 def test_status_of_a_folder_that_is_no_study_is_exit_2(tmp_path, capsys):

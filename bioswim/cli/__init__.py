@@ -23,7 +23,7 @@ bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides,
 bioswim run ... --dry-run | --cfg job      the sweep's runs and what would happen; the first job's config
 bioswim reproduce [STUDY ...] [profile=P] [STUDY.profile=P] [hydra.launcher.n_jobs=N]
                                            run every study (or those named), write outputs/REPRODUCTION.md
-bioswim status PATH                        runs finished, failed, running, left in a study folder (or each); time left
+bioswim status PATH                        runs finished, failed, running, left; time left (a study folder, or each)
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
 bioswim export PATH --tables latex|csv     write the study's tables (claims, values, its own) to PATH/tables/
 bioswim render RUN [--out FILE.gif|.mp4]   animate an evaluation episode of a run (runs/<...> folder)
@@ -123,7 +123,10 @@ def main_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
     reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     reproduce.add_argument("--force", action="store_true", help="replace finished runs whose config changed")
-    status = commands.add_parser("status", help="where a study folder stands: runs finished, running, left; time left")
+    status = commands.add_parser(
+        "status",
+        help="where a study folder (or each of a folder of them) stands: runs done, left; time left",
+    )
     status.add_argument("path", type=Path, help="a study folder (outputs/fish_droq) or a folder of them (outputs)")
     report = commands.add_parser("report", help="rebuild a study folder's report from its records")
     report.add_argument("path", type=Path, help="the study folder, e.g. outputs/fish_speed")

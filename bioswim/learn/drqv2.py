@@ -51,11 +51,12 @@ def random_shift(images: th.Tensor, pad: int) -> th.Tensor:
     laid out channels-last, as the encoder reads it.
     """
     count, channels, height, width = images.shape
-    corners = th.randint(0, 2 * pad + 1, (count, 2))  # top-left corner of each crop of the padded images
-    rows = (corners[:, :1] - pad + th.arange(height)).clamp_(0, height - 1)
-    columns = (corners[:, 1:] - pad + th.arange(width)).clamp_(0, width - 1)
+    device = images.device
+    corners = th.randint(0, 2 * pad + 1, (count, 2)).to(device)  # each crop's top-left corner, drawn on the CPU
+    rows = (corners[:, :1] - pad + th.arange(height, device=device)).clamp_(0, height - 1)
+    columns = (corners[:, 1:] - pad + th.arange(width, device=device)).clamp_(0, width - 1)
     pixels = images.permute(0, 2, 3, 1).reshape(-1, channels)  # one row of C values per pixel
-    first = th.arange(count)[:, None, None] * (height * width)
+    first = th.arange(count, device=device)[:, None, None] * (height * width)
     taken = (first + rows[:, :, None] * width + columns[:, None, :]).view(-1)
     return pixels.index_select(0, taken).view(count, height, width, channels).permute(0, 3, 1, 2)
 

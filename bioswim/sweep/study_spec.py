@@ -178,13 +178,17 @@ class StudySpec(Strict):
             return f"{described}; {SMOKE_CAVEAT}" if described else SMOKE_CAVEAT
         return described
 
+    def require_profile(self, profile: str, key: str = "profile") -> None:
+        """Refuse (exit 2) a profile this study does not have, naming the key that asked for it and those it has."""
+        if profile != "full" and profile not in self.profiles:
+            allowed = ", ".join(["full", *self.profiles])
+            raise ConfigError(f"{key}={profile}: study {self.name} has no such profile; allowed: {allowed}")
+
     def resolved(self, profile: str) -> StudySpec:
         """This study as the given profile runs it (the `full` profile is the study itself)."""
         if profile == "full":
             return self
-        if profile not in self.profiles:
-            allowed = ", ".join(["full", *self.profiles])
-            raise ConfigError(f"profile={profile}: study {self.name} has no such profile; allowed: {allowed}")
+        self.require_profile(profile)
         change = self.profiles[profile]
         return self.model_copy(
             update={

@@ -153,7 +153,7 @@ class JoblibLauncher(ContextLauncher):
     ) -> None:  # fmt: skip
         self.n_jobs = n_jobs
         self.backend = backend
-        self.chunks_per_worker = int(chunks_per_worker)
+        self.chunks_per_worker = max(1, int(chunks_per_worker))  # a config file's 0 too (overrides are checked)
         self.verbose = verbose
         self.progress_every_s = progress_every_s
 

@@ -134,7 +134,9 @@ def test_report_on_a_running_study_writes_its_partial_report_apart(study, capsys
     (runs_of(study)[0] / "result.json").unlink()
     with study_lock(study):
         main(["report", str(study)])
-    assert "is running" in capsys.readouterr().err
+    captured = capsys.readouterr()
+    assert "is running" in captured.err
+    assert captured.out.splitlines()[-1] == f"report: {study / 'partial' / 'report.md'}"  # where it went
     assert (study / "partial" / "report.md").is_file() and (study / "partial" / "summary.csv").is_file()
     for path, content in before.items():  # the study's own files are as they were
         if path.name != "result.json":

@@ -274,7 +274,7 @@ def report_command(path: Path) -> int:
     if out is not None:
         print(f"bioswim: {path} is running (pid {holder}): its partial report goes to {out}/", file=sys.stderr)
     outcome = aggregate(path, out)
-    print_outcome(path, outcome)
+    print_outcome(path, outcome, report_dir=out)
     return 0 if outcome.all_ok() else 1
 
 
@@ -330,8 +330,11 @@ def failure_lines(study_dir: Path, outcome) -> list[str]:
     return lines
 
 
-def print_outcome(study_dir: Path, outcome, report: bool = True) -> None:
-    """The profile, the runs that did not finish, the claims (the paper's, then bioswim's own), the report."""
+def print_outcome(study_dir: Path, outcome, report: bool = True, report_dir: Path | None = None) -> None:
+    """The profile, the runs that did not finish, the claims (the paper's, then bioswim's own), the report's path.
+
+    `report_dir` is where the report went when not into the study folder (a running study's partial/).
+    """
     print(f"\n{outcome.spec.name} [profile {outcome.profile}: {outcome.spec.profile_description(outcome.profile)}]")
     print(f"{outcome.counts_text()} in {study_dir}")
     for line in failure_lines(study_dir, outcome):
@@ -341,4 +344,4 @@ def print_outcome(study_dir: Path, outcome, report: bool = True) -> None:
         own = "  (bioswim's own check)" if claim["kind"] == "bioswim" else ""
         print(f"  {claim['verdict'].upper():<12}  {claim['id']:<{width}}  {claim['text']}{own}")
     if report:
-        print(f"report: {study_dir / 'report.md'}")
+        print(f"report: {(report_dir or study_dir) / 'report.md'}")

@@ -33,7 +33,7 @@ from bioswim.records import (
 from bioswim.reproduction import ReproductionRequest
 from bioswim.study import StudyOutcome, aggregate
 from bioswim.sweep.plan import SweepPlan, folder_name, plan_sweep
-from bioswim.sweep.study_spec import list_studies, load_study
+from bioswim.sweep.study_spec import StudySpec, list_studies, load_study
 from bioswim.wording import counted
 
 
@@ -145,10 +145,10 @@ class StudyRunner:
             named = f"--outputs {outputs} (its folder {sweep_dir.removeprefix('hydra.sweep.dir=')})"
             raise ConfigError(str(error).replace(sweep_dir, named)) from None
 
-    def reproduce(
-        self, asked: ReproductionRequest, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]
-    ) -> tuple[list[dict], bool]:
-        """Run the studies asked for (default: every one), each at its profile into outputs/: their results, all ok."""
+    def reproduce_plans(
+        self, asked: ReproductionRequest, outputs: Path
+    ) -> list[tuple[StudySpec, list[str], SweepPlan]]:
+        """Every study asked for (default: every one), checked and planned before any runs: spec, overrides, plan."""
         known = list_studies(self.config_dirs)
         unknown = [name for name in [*asked.names, *asked.study_profiles] if name not in known]
         if unknown:
@@ -160,9 +160,15 @@ class StudyRunner:
         if outputs.exists() and not outputs.is_dir():
             raise ConfigError(f"--outputs {outputs}: a file, not a folder for the study folders")
         every_overrides = [self.reproduce_overrides(spec.name, asked, outputs) for spec in specs]
-        plans = [self.reproduce_plan(overrides, outputs) for overrides in every_overrides]  # all checked first
+        plans = [self.reproduce_plan(overrides, outputs) for overrides in every_overrides]
+        return list(zip(specs, every_overrides, plans, strict=True))
+
+    def reproduce(
+        self, asked: ReproductionRequest, outputs: Path, on_outcome: Callable[[Path, StudyOutcome], None]
+    ) -> tuple[list[dict], bool]:
+        """Run the studies asked for, each at its profile into outputs/: their results, and whether all ran ok."""
         results, all_ok = [], True
-        for spec, overrides, plan in zip(specs, every_overrides, plans, strict=True):
+        for spec, overrides, plan in self.reproduce_plans(asked, outputs):
             outcome, study_dir = self.run(overrides, ["bioswim", "run", *overrides], plan)
             on_outcome(study_dir, outcome)
             all_ok = all_ok and outcome.all_ok()
@@ -178,6 +184,23 @@ class StudyRunner:
                 }
             )
         return results, all_ok
+
+    def reproduce_dry_run(self, asked: ReproductionRequest, outputs: Path) -> list[str]:
+        """What reproduce would do, a line per study: its profile and folder, its runs finished and to run."""
+        lines = []
+        for spec, _, plan in self.reproduce_plans(asked, outputs):
+            replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
+            finished = [
+                n for n in plan.run_names if n not in replaced and finished_config_hash(plan.sweep_dir / "runs" / n)
+            ]
+            left = len(plan.run_names) - len(finished) - len(replaced)
+            refused = f", {len(replaced)} finished with another config (refused, unless --force)" if replaced else ""
+            runtime = f"; the full profile takes {spec.runtime}" if spec.runtime and plan.profile == "full" else ""
+            lines.append(
+                f"{spec.name}, profile {plan.profile}: {counted(len(plan.run_names), 'run')} into {plan.sweep_dir}: "
+                f"{len(finished)} finished (skipped), {left} to run{refused}{runtime}"
+            )
+        return lines
 
     @staticmethod
     def reproduce_overrides(study: str, asked: ReproductionRequest, outputs: Path) -> list[str]:

@@ -124,3 +124,17 @@ def test_each_study_says_which_commits_made_its_runs():
     assert made_by({}) == ""
     assert made_by({sha: ["a", "b"]}) == ", made at `c3980e0`"
     assert made_by({sha: ["a"], "not recorded": ["b", "c"]}) == ", made at `c3980e0` (1), `not recorded` (2)"
+
+
+def test_reproduce_dry_run_says_what_each_study_would_run_and_writes_nothing(tmp_path, capsys):
+    assert main(["reproduce", "hexapod_depth", "profile=smoke", "--outputs", str(tmp_path)]) == 0
+    before = {path: path.stat().st_mtime_ns for path in tmp_path.rglob("*")}
+    capsys.readouterr()
+    words = ["hexapod_depth", "hexapod_path", "profile=smoke", "--outputs", str(tmp_path), "--dry-run"]
+    assert main(["reproduce", *words]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines == [
+        f"hexapod_depth, profile smoke: 1 run into {tmp_path / 'hexapod_depth-smoke'}: 1 finished (skipped), 0 to run",
+        f"hexapod_path, profile smoke: 10 runs into {tmp_path / 'hexapod_path-smoke'}: 0 finished (skipped), 10 to run",
+    ]
+    assert {path: path.stat().st_mtime_ns for path in tmp_path.rglob("*")} == before  # nothing written

@@ -21,7 +21,7 @@ USAGE = """\
 bioswim list [PATTERN]                     the studies (those matching PATTERN), with their paper and figure
 bioswim run study=NAME [KEY=VALUE ...]     run a study's sweep (Hydra overrides, sweeps and launchers work)
 bioswim run ... --dry-run | --cfg job      the sweep's runs and what would happen; the first job's config
-bioswim reproduce [STUDY ...] [profile=P] [STUDY.profile=P] [hydra.launcher.n_jobs=N]
+bioswim reproduce [STUDY ...] [profile=P] [STUDY.profile=P] [hydra.launcher.n_jobs=N] [--dry-run]
                                            run every study (or those named), write outputs/REPRODUCTION.md
 bioswim status PATH                        runs finished, failed, running, left; time left (a study folder, or each)
 bioswim report PATH                        rebuild summary, claims, figures and report from a study folder
@@ -82,7 +82,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return fit_command(args)
         if args.command == "reproduce":
             with orderly_signals():
-                return reproduce_command(args.studies, args.outputs, args.config_dir, args.rerun_stale, args.force)
+                return reproduce_command(args.studies, args.outputs, args.config_dir, args)
         return report_command(args.path)
     except ConfigError as exc:
         print(f"bioswim: error: {one_line(str(exc))}", file=sys.stderr)
@@ -123,6 +123,7 @@ def main_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--config-dir", "-cd", type=Path, action="append", default=[], help="a folder of yours")
     reproduce.add_argument("--rerun-stale", action="store_true", help="run again the finished runs of another commit")
     reproduce.add_argument("--force", action="store_true", help="replace finished runs whose config changed")
+    reproduce.add_argument("--dry-run", action="store_true", help="each study's runs finished and to run; run nothing")
     status = commands.add_parser(
         "status",
         help="where a study folder (or each of a folder of them) stands: runs done, left; time left",
@@ -241,16 +242,21 @@ def run_command(overrides: list[str], config_dirs: list[Path], argv: list[str], 
     return 0 if outcome.all_ok() else 1
 
 
-def reproduce_command(
-    words: list[str], outputs: Path, config_dirs: list[Path], rerun_stale: bool = False, force: bool = False
-) -> int:
-    """Run the named studies (default: every one) at their profiles, skipping finished runs; write REPRODUCTION.md."""
+def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], flags: argparse.Namespace) -> int:
+    """Run the named studies (default: every one) at their profiles, skipping finished runs; write REPRODUCTION.md.
+
+    With `--dry-run`, each study's line of what would run, and nothing written.
+    """
     from bioswim.records import write_atomic
     from bioswim.reproduction import REPRODUCTION, read_request, render_reproduction
     from bioswim.study_runner import StudyRunner
 
     asked = read_request(words)
-    results, all_ok = StudyRunner(config_dirs, rerun_stale, force).reproduce(asked, outputs, print_outcome)
+    runner = StudyRunner(config_dirs, flags.rerun_stale, flags.force)
+    if flags.dry_run:
+        print("\n".join(runner.reproduce_dry_run(asked, outputs)))
+        return 0
+    results, all_ok = runner.reproduce(asked, outputs, print_outcome)
     write_atomic(outputs / REPRODUCTION, render_reproduction(results, asked.profile, outputs))
     print(f"\nreproduction: {outputs / REPRODUCTION}")
     return 0 if all_ok else 1

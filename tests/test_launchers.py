@@ -10,6 +10,7 @@ import pytest
 
 from bioswim.cli import main
 from hydra_plugins.bioswim_plugins.joblib_launcher import chosen_settings, workers_started
+from hydra_plugins.bioswim_plugins.launcher import CHUNK_TARGET_S, ChunkSizer
 
 # fish_speed at smoke scale, cut to 4 runs (2 frequencies × 2 waveforms)
 SWEEP = ["study=fish_speed", "profile=smoke", "algo.frequency_hz=0.4,1.4", "algo.waveform=square,sine"]
@@ -21,6 +22,23 @@ def sequential(tmp_path_factory) -> bytes:
     folder = tmp_path_factory.mktemp("sequential")
     assert main(["run", *SWEEP, f"hydra.sweep.dir={folder}"]) == 0
     return (folder / "summary.csv").read_bytes()
+
+
+def test_forked_workers_give_the_sequential_summary(sequential, tmp_path):
+    assert main(["run", *SWEEP, "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}"]) == 0
+    assert (tmp_path / "summary.csv").read_bytes() == sequential
+
+
+def test_chunks_are_single_runs_until_timed_then_about_half_a_second_and_single_at_the_end():
+    sizer = ChunkSizer(workers=2)
+    assert sizer.next_size(300) == 1  # nothing timed yet
+    sizer.record(4, 0.04)  # 10-ms runs
+    assert sizer.next_size(300) == round(CHUNK_TARGET_S / 0.01)  # 50 runs: about half a second
+    assert sizer.next_size(60) == 15  # at most a quarter of what is left with two workers
+    assert sizer.next_size(3) == 1  # the last runs one by one
+    slow = ChunkSizer(workers=2)
+    slow.record(1, 1300.0)  # a 22-minute run: every chunk a single run
+    assert slow.next_size(30) == 1
 
 
 def test_joblib_gives_the_sequential_summary(sequential, tmp_path):

@@ -6,7 +6,8 @@ hands the task function its own copy of the job's config (the part without the h
 
 With `n_jobs` > 1 the jobs go, in chunks, to that many worker processes forked from this one (each with the
 loaded configs and its own composer), so a job costs milliseconds there too and the workers start at once
-(`hydra/launcher=joblib` starts fresh ones, which import bioswim first). A worker killed mid-way ends the sweep
+(`hydra/launcher=joblib` starts fresh ones, which import bioswim first); chunks are sized as the runs are timed
+(`ChunkSizer`: single runs for long ones, so no worker idles at the end). A worker killed mid-way ends the sweep
 with an error, and so does a full disk; the records finished stay, and a rerun resumes.
 """
 
@@ -15,13 +16,14 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import ctypes.util
+import math
 import multiprocessing
 import os
 import signal
 import sys
 import time
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 from typing import Annotated
 
@@ -105,19 +107,31 @@ class LocalLauncher(ContextLauncher):
         return out
 
     def _launch_forked(self, composer: JobComposer, jobs: list[tuple[int, list[str]]]) -> list[JobReturn]:
-        """Run the jobs in chunks on n_jobs forked workers; their returns in the jobs' order."""
+        """Run the jobs in chunks on n_jobs forked workers, sized as they go (ChunkSizer); returns in jobs' order."""
         global _FORKED  # read by the forked workers, which inherit this process's memory
         _FORKED = (self, composer)
-        chunks = chunks_of(jobs, 4 * self.n_jobs)
         progress = Progress(len(jobs), self.progress_every_s)
         returns: dict[int, JobReturn] = {}
+        left, sizer, in_flight = list(jobs), ChunkSizer(self.n_jobs), {}
         context = multiprocessing.get_context("fork")
         pool = ProcessPoolExecutor(self.n_jobs, mp_context=context, initializer=die_with, initargs=(os.getpid(),))
+
+        def hand_out() -> None:
+            size = sizer.next_size(len(left))
+            in_flight[pool.submit(_run_chunk, left[:size])] = size
+            del left[:size]
+
         try:
-            for future in as_completed([pool.submit(_run_chunk, part) for part in chunks]):
-                done = future.result()  # a worker's full disk (or its death) raises here and ends the sweep
-                returns.update(done)
-                progress.done(len(done))
+            while left and len(in_flight) < 2 * self.n_jobs:  # a chunk waiting behind each running one
+                hand_out()
+            while in_flight:
+                for future in wait(in_flight, return_when=FIRST_COMPLETED).done:
+                    done, seconds = future.result()  # a worker's full disk (or its death) raises here: the end
+                    sizer.record(in_flight.pop(future), seconds)
+                    returns.update(done)
+                    progress.done(len(done))
+                    if left:
+                        hand_out()
         finally:
             pool.shutdown(wait=True, cancel_futures=True)  # chunks not started yet never start
         return [returns[index] for index, _ in jobs]
@@ -183,6 +197,32 @@ class Progress:
             self.last = time.monotonic()
 
 
+CHUNK_TARGET_S = 0.5  # chosen: a timed chunk's length; handing a chunk to a worker costs about a millisecond
+
+
+class ChunkSizer:
+    """Chunk sizes for forked workers: one run until runs are timed, then CHUNK_TARGET_S of runs, at most a share.
+
+    A chunk never holds more than 1/(2 × workers) of the runs left, so the last chunks are single runs and no
+    worker idles long at the end of a sweep of long runs.
+    """
+
+    def __init__(self, workers: int) -> None:
+        self.workers, self.runs, self.seconds = workers, 0, 0.0
+
+    def record(self, runs: int, seconds: float) -> None:
+        """A finished chunk: its runs and the seconds they took together."""
+        self.runs += runs
+        self.seconds += seconds
+
+    def next_size(self, left: int) -> int:
+        """The next chunk's runs, with `left` runs not yet handed out."""
+        if not self.runs:
+            return 1
+        per_run = max(self.seconds / self.runs, 1e-9)
+        return max(1, min(round(CHUNK_TARGET_S / per_run), math.ceil(left / (2 * self.workers))))
+
+
 def chunks_of(jobs: list, parts: int) -> list[list]:
     """The jobs cut, in order, into about `parts` chunks of equal size (a worker takes one chunk at a time)."""
     size = max(1, len(jobs) // parts)
@@ -202,8 +242,10 @@ def die_with(parent: int) -> None:
         os._exit(1)
 
 
-def _run_chunk(jobs: list[tuple[int, list[str]]]) -> list[tuple[int, JobReturn]]:
-    """In a forked worker: run a chunk of jobs with the launcher and composer it inherited."""
+def _run_chunk(jobs: list[tuple[int, list[str]]]) -> tuple[list[tuple[int, JobReturn]], float]:
+    """In a forked worker: run a chunk of jobs with the launcher and composer it inherited; also its seconds."""
     assert _FORKED is not None
     launcher, composer = _FORKED
-    return launcher.run_chunk(composer, jobs)
+    started = time.perf_counter()
+    done = launcher.run_chunk(composer, jobs)
+    return done, time.perf_counter() - started

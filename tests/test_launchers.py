@@ -29,16 +29,25 @@ def test_forked_workers_give_the_sequential_summary(sequential, tmp_path):
     assert (tmp_path / "summary.csv").read_bytes() == sequential
 
 
-def test_chunks_are_single_runs_until_timed_then_about_half_a_second_and_single_at_the_end():
+def test_chunks_grow_from_one_run_to_half_a_second_and_shrink_to_one_at_the_end():
     sizer = ChunkSizer(workers=2)
     assert sizer.next_size(300) == 1  # nothing timed yet
-    sizer.record(4, 0.04)  # 10-ms runs
-    assert sizer.next_size(300) == round(CHUNK_TARGET_S / 0.01)  # 50 runs: about half a second
-    assert sizer.next_size(60) == 15  # at most a quarter of what is left with two workers
+    sizer.record(1, 0.01)  # a 10-ms run
+    assert sizer.next_size(300) == 2  # at most twice the largest chunk finished
+    for size in (2, 4, 8, 16, 32):
+        sizer.record(size, 0.01 * size)
+    assert sizer.next_size(1000) == round(CHUNK_TARGET_S / 0.01)  # 50 runs: about half a second
+    assert sizer.next_size(60) == 8  # at most an eighth of what is left with two workers
     assert sizer.next_size(3) == 1  # the last runs one by one
-    slow = ChunkSizer(workers=2)
-    slow.record(1, 1300.0)  # a 22-minute run: every chunk a single run
-    assert slow.next_size(30) == 1
+
+
+def test_one_long_run_timed_makes_every_chunk_a_single_run():
+    sizer = ChunkSizer(workers=2)
+    for size in (1, 2, 4):
+        sizer.record(size, 0.002 * size)  # finished runs, skipped in milliseconds
+    assert sizer.next_size(32) == 4  # grows, but slowly: the runs left may be long
+    sizer.record(4, 1300.0)  # a chunk with a 20-minute run in it
+    assert sizer.next_size(30) == 1
 
 
 def test_joblib_gives_the_sequential_summary(sequential, tmp_path):

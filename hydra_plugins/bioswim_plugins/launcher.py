@@ -6,9 +6,9 @@ hands the task function its own copy of the job's config (the part without the h
 
 With `n_jobs` > 1 the jobs go, in chunks, to that many worker processes forked from this one (each with the
 loaded configs and its own composer), so a job costs milliseconds there too and the workers start at once
-(`hydra/launcher=joblib` starts fresh ones, which import bioswim first); chunks are sized as the runs are timed
-(`ChunkSizer`: single runs for long ones, so no worker idles at the end). A worker killed mid-way ends the sweep
-with an error, and so does a full disk; the records finished stay, and a rerun resumes.
+(`hydra/launcher=joblib` starts fresh ones, which import bioswim first); chunks are sized as runs are timed
+(`ChunkSizer`: single runs once a long run is timed, so no worker idles at the end). A worker killed mid-way
+ends the sweep with an error, and so does a full disk; the records finished stay, and a rerun resumes.
 """
 
 from __future__ import annotations
@@ -201,26 +201,28 @@ CHUNK_TARGET_S = 0.5  # chosen: a timed chunk's length; handing a chunk to a wor
 
 
 class ChunkSizer:
-    """Chunk sizes for forked workers: one run until runs are timed, then CHUNK_TARGET_S of runs, at most a share.
+    """Chunk sizes for forked workers: CHUNK_TARGET_S of runs at the slowest pace seen, grown step by step.
 
-    A chunk never holds more than 1/(2 × workers) of the runs left, so the last chunks are single runs and no
-    worker idles long at the end of a sweep of long runs.
+    A chunk starts as one run and grows at most twice the largest chunk finished, never holds more than
+    1/(4 × workers) of the runs left, and is sized by the slowest runs seen (a chunk's seconds per run): runs
+    skipped as finished take milliseconds, and a sweep of long runs must not go out many at a time before one
+    of them has been timed; once one has, every chunk is a single run, so no worker idles long at the end.
     """
 
     def __init__(self, workers: int) -> None:
-        self.workers, self.runs, self.seconds = workers, 0, 0.0
+        self.workers, self.largest, self.slowest_s = workers, 0, 0.0
 
     def record(self, runs: int, seconds: float) -> None:
         """A finished chunk: its runs and the seconds they took together."""
-        self.runs += runs
-        self.seconds += seconds
+        self.largest = max(self.largest, runs)
+        self.slowest_s = max(self.slowest_s, seconds / max(runs, 1))
 
     def next_size(self, left: int) -> int:
         """The next chunk's runs, with `left` runs not yet handed out."""
-        if not self.runs:
+        if not self.largest:
             return 1
-        per_run = max(self.seconds / self.runs, 1e-9)
-        return max(1, min(round(CHUNK_TARGET_S / per_run), math.ceil(left / (2 * self.workers))))
+        timed = round(CHUNK_TARGET_S / max(self.slowest_s, 1e-9))
+        return max(1, min(timed, 2 * self.largest, math.ceil(left / (4 * self.workers))))
 
 
 def chunks_of(jobs: list, parts: int) -> list[list]:

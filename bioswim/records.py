@@ -6,6 +6,7 @@ import hashlib
 import json
 import math
 import os
+import socket
 import sys
 import tempfile
 from pathlib import Path
@@ -21,6 +22,7 @@ from bioswim.provenance import code_version
 RESULT = "result.json"
 CONFIG = "config.yaml"
 COMMAND = "command.txt"
+RUNNING = ".running"  # run folder: the pid of the process running it, there while it runs
 PLAN = "sweep.json"  # study folder: the plan of the last sweep (profile, command, the runs expected)
 STUDY_COPY = "study.yaml"  # study folder: the study file as it was run
 STATUSES = ("ok", "failed", "diverged")
@@ -217,3 +219,26 @@ def settle_stale_runs(study_dir: Path, run_names: list[str], rerun_stale: bool) 
             "(--rerun-stale runs them again)",
             file=sys.stderr,
         )
+
+
+def mark_running(run_dir: Path) -> None:
+    """Write the run folder's `.running`: this process's pid and host, for `bioswim status` while the run runs."""
+    write_atomic(run_dir / RUNNING, f"{os.getpid()} {socket.gethostname()}\n")
+
+
+def running_state(run_dir: Path) -> str:
+    """Whether a run folder's `.running` names a live process: 'live', 'dead', 'elsewhere' (another host) or 'none'."""
+    try:
+        pid_text, _, host = (run_dir / RUNNING).read_text().strip().partition(" ")
+        pid = int(pid_text)
+    except (OSError, ValueError):
+        return "none"
+    if host and host != socket.gethostname():
+        return "elsewhere"
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return "dead"
+    except PermissionError:  # it lives, under another user
+        pass
+    return "live"

@@ -33,9 +33,11 @@ from bioswim.records import (
     COMMAND,
     CONFIG,
     RESULT,
+    RUNNING,
     config_hash,
     finished_config_hash,
     json_safe,
+    mark_running,
     write_atomic,
     write_result,
     write_series,
@@ -124,6 +126,7 @@ def execute_run(cfg: DictConfig) -> str:
             started -= checkpoint.wall_seconds(run_dir)  # wall_s: the earlier attempts' seconds up to it too
         write_atomic(run_dir / CONFIG, config_text)
         write_atomic(run_dir / COMMAND, run_command(run_dir) + "\n")
+        mark_running(run_dir)  # for `bioswim status`: removed when the run ends, however it ends
         record["params"] = job_params(cfg)
         with interruptible():  # Ctrl-C or SIGTERM stops the run here: it leaves no record
             metrics, tables = build_and_execute(cfg, run_dir)
@@ -141,6 +144,8 @@ def execute_run(cfg: DictConfig) -> str:
             raise
         record.update(status="failed", metrics={}, error=f"{type(exc).__name__}: {exc}")
         write_atomic(run_dir / "error.log", traceback.format_exc())
+    finally:
+        (run_dir / RUNNING).unlink(missing_ok=True)  # finished, failed or stopped: no longer running
     record["wall_s"] = time.perf_counter() - started
     write_result(run_dir, record)
     return record["status"]

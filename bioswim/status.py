@@ -12,7 +12,7 @@ import yaml
 from bioswim.errors import ConfigError
 from bioswim.learn import checkpoint
 from bioswim.lock import lock_holder
-from bioswim.records import CONFIG, PLAN, loaded_result, read_plan
+from bioswim.records import CONFIG, PLAN, loaded_result, read_plan, running_state
 from bioswim.wording import counted
 
 
@@ -59,7 +59,7 @@ def study_status(study_dir: Path) -> list[str]:
     failed = [name for name, r in results.items() if r is not None and r["status"] != "ok"]
     started = [n for n, r in results.items() if r is None and n not in corrupt and (runs / n / CONFIG).is_file()]
     holder = lock_holder(Path(study_dir))
-    running = started if holder is not None else []
+    running = running_runs(runs, started, holder is not None)
     left = len(names) - len(finished) - len(failed) - len(running)
     state = f"running (pid {holder})" if holder is not None else "not running"
     lines = [
@@ -68,7 +68,7 @@ def study_status(study_dir: Path) -> list[str]:
     ]
     progress = {name: run_progress(runs / name) for name in started}
     for name in started:
-        doing = "running" if holder is not None else "stopped (a rerun resumes it)"
+        doing = "running" if name in running else "stopped (a rerun resumes it)"
         lines.append(f"  {doing}: {name}{progress[name].text}")
     lines += [f"  failed: {name}: {results[name].get('error', '')}" for name in failed]
     lines += [f"  corrupt: {name}: {problem} (left: a rerun runs it again)" for name, problem in corrupt.items()]
@@ -78,6 +78,17 @@ def study_status(study_dir: Path) -> list[str]:
     pending = {name: progress[name].done if name in progress else 0.0 for name, r in results.items() if r is None}
     lines.append(time_left(known, pending, workers_of(plan)))
     return lines
+
+
+def running_runs(runs: Path, started: list[str], locked: bool) -> list[str]:
+    """The started runs that run now: those whose `.running` names a live process (on another host: if locked).
+
+    Where no started run has a `.running` (bioswim before it wrote them), every started run of a locked study.
+    """
+    states = {name: running_state(runs / name) for name in started}
+    if all(state == "none" for state in states.values()):
+        return started if locked else []
+    return [name for name, state in states.items() if state == "live" or (state == "elsewhere" and locked)]
 
 
 class Progress(NamedTuple):

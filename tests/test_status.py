@@ -3,6 +3,7 @@
 import json
 import os
 import shutil
+import socket
 import subprocess
 from pathlib import Path
 
@@ -11,7 +12,7 @@ import pytest
 from bioswim.cli import main
 from bioswim.learn.checkpoint import FOLDER, MANIFEST
 from bioswim.lock import lock_holder, study_lock
-from bioswim.records import write_result
+from bioswim.records import RUNNING, mark_running, running_state, write_result
 from bioswim.status import as_duration, like_runs_seconds, run_progress, time_left, workers_of
 
 STUDY = ["study=fish_speed", "profile=smoke"]
@@ -212,3 +213,33 @@ def test_counts_read_in_plain_english(count, text):
     from bioswim.wording import counted
 
     assert counted(count, "run") == text
+
+
+def test_a_run_marks_itself_running_and_leaves_no_mark_when_done(finished_study, tmp_path):
+    assert not list(finished_study.glob("runs/*/.running"))  # every run removed its mark when it ended
+    assert running_state(tmp_path) == "none"
+    mark_running(tmp_path)
+    assert running_state(tmp_path) == "live"
+    (tmp_path / RUNNING).write_text(f"{os.getpid()} another-host\n")
+    assert running_state(tmp_path) == "elsewhere"
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    (tmp_path / RUNNING).write_text(f"{ended.pid} {socket.gethostname()}\n")
+    assert running_state(tmp_path) == "dead"
+    (tmp_path / RUNNING).write_text("not a pid\n")
+    assert running_state(tmp_path) == "none"
+
+
+def test_status_tells_a_running_run_from_one_a_stopped_sweep_left(study, capsys):
+    first, second, *_ = runs_of(study)
+    for run in (first, second):
+        (run / "result.json").unlink()  # both started, neither finished
+    mark_running(first)  # this process runs it
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    (second / RUNNING).write_text(f"{ended.pid} {socket.gethostname()}\n")  # its process was killed
+    with study_lock(study):
+        assert main(["status", str(study)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "7 finished, 0 failed, 1 running, 1 left" in lines[0]
+    assert f"  running: {first.name}" in lines and f"  stopped (a rerun resumes it): {second.name}" in lines

@@ -22,7 +22,7 @@ from bioswim.provenance import code_version
 RESULT = "result.json"
 CONFIG = "config.yaml"
 COMMAND = "command.txt"
-RUNNING = ".running"  # run folder: the pid of the process running it, there while it runs
+RUNNING = ".running"  # run folder: the pid and host of the process running it, there while it runs
 PLAN = "sweep.json"  # study folder: the plan of the last sweep (profile, command, the runs expected)
 STUDY_COPY = "study.yaml"  # study folder: the study file as it was run
 STATUSES = ("ok", "failed", "diverged")

@@ -6,6 +6,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import socket
 import sys
 import tempfile
@@ -105,6 +106,11 @@ def write_result(run_dir: Path, result: dict[str, Any]) -> None:
         record["config_file_digest"] = file_digest(run_dir / CONFIG)
     record["checksum"] = record_checksum(record)
     write_atomic(run_dir / RESULT, json.dumps(record, indent=1, sort_keys=True) + "\n")
+
+
+def name_parts(run_name: str) -> list[str]:
+    """A run folder's name as its `key=value` parts (a value's own commas kept: `f=[1,2],seed=0`)."""
+    return [part for part in re.split(r",(?=[^,=]+=)", run_name) if "=" in part]
 
 
 def bytes_digest(data: bytes) -> str:

@@ -132,7 +132,7 @@ def study_section(result: dict[str, Any], outputs: Path, profile: str) -> list[s
     spec, folder = result["spec"], Path(result["folder"])
     relative = folder.relative_to(outputs) if folder.is_relative_to(outputs) else folder
     lines = ["", f"### `{spec.name}`{own_profile(result, profile)}: {spec.description} ({spec.figure})", ""]
-    made = made_by(result.get("commits", {}))
+    made = made_by(result["commits"])
     lines += [f"{result['counts']}{made}, in `{relative}` ([report]({relative}/report.md))."]
     links = {}
     for claim in result["claims"]:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import re
 from pathlib import Path
 from typing import NamedTuple
 
@@ -12,7 +11,7 @@ import yaml
 from bioswim.errors import ConfigError
 from bioswim.learn import checkpoint
 from bioswim.lock import lock_holder
-from bioswim.records import CONFIG, PLAN, loaded_result, read_plan, running_state
+from bioswim.records import CONFIG, PLAN, loaded_result, name_parts, read_plan, running_state
 from bioswim.wording import counted
 
 
@@ -55,7 +54,7 @@ def study_status(study_dir: Path) -> list[str]:
     loaded = {name: loaded_result(runs / name) for name in names}
     results = {name: result for name, (result, _) in loaded.items()}
     corrupt = {name: problem for name, (_, problem) in loaded.items() if problem is not None}
-    finished = [r for r in results.values() if r is not None and r["status"] == "ok"]
+    finished = {name: r for name, r in results.items() if r is not None and r["status"] == "ok"}
     failed = [name for name, r in results.items() if r is not None and r["status"] != "ok"]
     started = [n for n, r in results.items() if r is None and n not in corrupt and (runs / n / CONFIG).is_file()]
     holder = lock_holder(Path(study_dir))
@@ -72,8 +71,7 @@ def study_status(study_dir: Path) -> list[str]:
         lines.append(f"  {doing}: {name}{progress[name].text}")
     lines += [f"  failed: {name}: {results[name].get('error', '')}" for name in failed]
     lines += [f"  corrupt: {name}: {problem} (left: a rerun runs it again)" for name, problem in corrupt.items()]
-    known = {n: r.get("wall_s") for n, r in results.items() if r is not None and r["status"] == "ok"}
-    known = {name: seconds for name, seconds in known.items() if isinstance(seconds, int | float)}
+    known = {name: r["wall_s"] for name, r in finished.items() if isinstance(r.get("wall_s"), int | float)}
     known |= {name: p.total_s for name, p in progress.items() if p.total_s is not None}
     pending = {name: progress[name].done if name in progress else 0.0 for name, r in results.items() if r is None}
     lines.append(time_left(known, pending, workers_of(plan)))
@@ -124,14 +122,19 @@ def run_progress(run_dir: Path) -> Progress:
     return Progress(done, seconds / done, shown + rest)
 
 
-def swept_values(run_name: str) -> set[str]:
+def swept_values(run_name: str) -> frozenset[str]:
     """A run folder's name as its `key=value` parts, the seed left out (`algo=sac,seed=0` → {'algo=sac'})."""
-    return {part for part in re.split(r",(?=[^,=]+=)", run_name) if not part.startswith("seed=")}
+    return frozenset(part for part in name_parts(run_name) if not part.startswith("seed="))
 
 
-def like_runs_seconds(name: str, known: dict[str, float]) -> float:
-    """The mean wall-clock of the known runs that share the most swept values with this one."""
-    shared = {other: len(swept_values(name) & swept_values(other)) for other in known}
+def like_runs_seconds(name: str, known: dict[str, float], parts: dict[str, frozenset[str]] | None = None) -> float:
+    """The mean wall-clock of the known runs that share the most swept values with this one.
+
+    `parts` holds the known runs' swept values where the caller has them already (one parse per run).
+    """
+    parts = parts if parts is not None else {other: swept_values(other) for other in known}
+    values = swept_values(name)
+    shared = {other: len(values & parts[other]) for other in known}
     most = max(shared.values())
     alike = [known[other] for other, count in shared.items() if count == most]
     return sum(alike) / len(alike)
@@ -161,7 +164,8 @@ def time_left(known: dict[str, float], pending: dict[str, float], workers: int =
         return "  nothing left to run"
     if not known:
         return "  no run has finished yet: no estimate of the time left"
-    each = [like_runs_seconds(name, known) * (1.0 - done) for name, done in pending.items()]
+    parts = {other: swept_values(other) for other in known}
+    each = [like_runs_seconds(name, known, parts) * (1.0 - done) for name, done in pending.items()]
     seconds, runs = sum(each), sum(1.0 - done for done in pending.values())
     side_by_side = max(seconds / min(workers, len(each)), max(each))  # no sooner than its longest run left
     together = f" (about {as_duration(side_by_side)} at its {workers} workers)" if workers > 1 else ""

@@ -23,7 +23,7 @@ from bioswim.deviations import Deviation, as_run, study_deviations
 from bioswim.errors import ConfigError
 from bioswim.files import read_yaml
 from bioswim.provenance import PROVENANCE
-from bioswim.records import CONFIG, PLAN, STUDY_COPY, json_safe, loaded_result, read_plan, write_atomic
+from bioswim.records import CONFIG, PLAN, STUDY_COPY, json_safe, loaded_result, name_parts, read_plan, write_atomic
 from bioswim.report import FIGURES, render_report
 from bioswim.sweep.study_spec import StudySpec, load_study
 from bioswim.wording import counted
@@ -99,7 +99,7 @@ def read_results(study_dir: Path, plan: dict[str, Any]) -> dict[str, dict[str, A
 
 def params_of_name(name: str) -> dict[str, Any]:
     """A run's swept values read back from its folder name (`key=value,...`)."""
-    return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in name.split(",") if "=" in item)}
+    return {k: yaml.safe_load(v) for k, v in (part.split("=", 1) for part in name_parts(name))}
 
 
 def collect(

@@ -70,17 +70,14 @@ class StudyRunner:
     def dry_run(self, overrides: list[str]) -> list[str]:
         """What a run of these overrides would do, line by line: nothing is written."""
         plan = self.plan(overrides)
-        replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
-        done = {name for name in plan.run_names if finished_config_hash(plan.sweep_dir / "runs" / name)}
         count = len(plan.run_names)
         lines = [f"{plan.study.name}, profile {plan.profile}: {counted(count, 'run')} into {plan.sweep_dir}"]
-        for name in plan.run_names:
-            state = "runs"
-            if name in replaced:
-                state = "finished with another config: refused, unless --force"
-            elif name in done:
-                state = "finished: skipped"
-            lines.append(f"  runs/{name}: {state}")
+        shown = {
+            RUNS: "runs",
+            REPLACED: "finished with another config: refused, unless --force",
+            DONE: "finished: skipped",
+        }
+        lines += [f"  runs/{name}: {shown[state]}" for name, state in run_states(plan).items()]
         if plan.study.runtime and plan.profile == "full":
             lines.append(f"the full profile takes {plan.study.runtime} on the README's reference machine")
         return lines
@@ -175,7 +172,7 @@ class StudyRunner:
             results.append(
                 {
                     "spec": spec,
-                    "profile": asked.profile_of(spec.name),
+                    "profile": plan.profile,
                     "folder": study_dir,
                     "claims": outcome.claims,
                     "counts": outcome.counts_text(),
@@ -189,16 +186,13 @@ class StudyRunner:
         """What reproduce would do, a line per study: its profile and folder, its runs finished and to run."""
         lines = []
         for spec, _, plan in self.reproduce_plans(asked, outputs):
-            replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
-            finished = [
-                n for n in plan.run_names if n not in replaced and finished_config_hash(plan.sweep_dir / "runs" / n)
-            ]
-            left = len(plan.run_names) - len(finished) - len(replaced)
-            refused = f", {len(replaced)} finished with another config (refused, unless --force)" if replaced else ""
+            states = list(run_states(plan).values())
+            replaced = states.count(REPLACED)
+            refused = f", {replaced} finished with another config (refused, unless --force)" if replaced else ""
             runtime = f"; the full profile takes {spec.runtime}" if spec.runtime and plan.profile == "full" else ""
             lines.append(
                 f"{spec.name}, profile {plan.profile}: {counted(len(plan.run_names), 'run')} into {plan.sweep_dir}: "
-                f"{len(finished)} finished (skipped), {left} to run{refused}{runtime}"
+                f"{states.count(DONE)} finished (skipped), {states.count(RUNS)} to run{refused}{runtime}"
             )
         return lines
 
@@ -208,6 +202,24 @@ class StudyRunner:
         profile = asked.profile_of(study)
         folder = outputs / folder_name(study, profile)
         return [f"study={study}", f"profile={profile}", f"hydra.sweep.dir={folder}", *asked.launcher]
+
+
+RUNS, DONE, REPLACED = "runs", "finished", "replaced"  # what a planned run would do: run, be skipped, be refused
+STATE_TEXT = {
+    RUNS: "runs",
+    DONE: "finished: skipped",
+    REPLACED: "finished with another config: refused, unless --force",
+}
+
+
+def run_states(plan: SweepPlan) -> dict[str, str]:
+    """What each planned run would do: RUNS, DONE (finished with this config) or REPLACED (with another)."""
+    replaced = runs_replaced(plan.sweep_dir, plan.run_names, plan.configs)
+    runs = plan.sweep_dir / "runs"
+    return {
+        name: REPLACED if name in replaced else DONE if finished_config_hash(runs / name) else RUNS
+        for name in plan.run_names
+    }
 
 
 def stopped_by_full_disk(plan: SweepPlan, error: OSError) -> DiskFull:

@@ -129,3 +129,12 @@ def test_a_damaged_sweep_record_is_one_line(tmp_path, plan, problem):
     (tmp_path / "sweep.json").write_text(plan if isinstance(plan, str) else json.dumps(plan))
     with pytest.raises(ConfigError, match=problem):
         read_plan(tmp_path)
+
+
+def test_a_run_name_splits_into_its_key_value_parts_keeping_a_values_commas():
+    from bioswim.records import name_parts
+    from bioswim.study import params_of_name
+
+    name = "algo=ppo,evaluate.frequencies_hz=[0.5,1.4],seed=3"
+    assert name_parts(name) == ["algo=ppo", "evaluate.frequencies_hz=[0.5,1.4]", "seed=3"]
+    assert params_of_name(name) == {"algo": "ppo", "evaluate.frequencies_hz": [0.5, 1.4], "seed": 3}

@@ -1,4 +1,4 @@
-"""Test session set-up: headless MuJoCo (EGL), the `hydra_conf` fixture (composing configs), `unlistable`.
+"""Test session set-up: headless MuJoCo (EGL); fixtures `hydra_conf` (composing), `unlistable`, `smoke_outputs`.
 
 MUJOCO_GL is set here so that it holds even when a test module imports mujoco before bioswim.
 """
@@ -39,3 +39,9 @@ def unlistable(monkeypatch):
         monkeypatch.setattr(Path, "iterdir", refused)
 
     return refuse
+
+
+@pytest.fixture(scope="session")
+def smoke_outputs(tmp_path_factory) -> Path:
+    """One outputs folder for the session's smoke studies (`<study>-smoke/`): each study runs once, then is skipped."""
+    return tmp_path_factory.mktemp("outputs")

@@ -13,13 +13,14 @@ from bioswim.reproduction import made_by, read_request, short_commit
 from bioswim.sweep.study_spec import list_studies, load_study
 
 
-def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, capsys):
-    assert main(["reproduce", "profile=smoke", "--outputs", str(tmp_path)]) == 0
-    text = (tmp_path / "REPRODUCTION.md").read_text()
+def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(smoke_outputs, capsys):
+    """The smoke studies' folders are shared with test_studies: what one test ran, the other finds finished."""
+    assert main(["reproduce", "profile=smoke", "--outputs", str(smoke_outputs)]) == 0
+    text = (smoke_outputs / "REPRODUCTION.md").read_text()
     for paper, named in papers().items():
         assert f"## `{paper}`: {named['title']}" in text
     for name, path in list_studies().items():
-        assert (tmp_path / f"{name}-smoke" / "summary.csv").is_file()
+        assert (smoke_outputs / f"{name}-smoke" / "summary.csv").is_file()
         assert f"### `{name}`" in text
         assert all(f"| {claim.id}: " in text for claim in load_study(path).claims)
     assert text.count(", made at `") == len(list_studies())  # each study names the commit of its runs
@@ -27,8 +28,12 @@ def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(tmp_path, 
     first_table = text.split("\n\n")[2]
     assert first_table.startswith("| paper | title | studies | the paper's claims | bioswim's checks |")
     capsys.readouterr()
-    records = {path: path.stat().st_mtime_ns for path in (tmp_path / "fish_speed-smoke").glob("runs/*/result.json")}
-    assert main(["reproduce", "fish_speed", "profile=smoke", "--outputs", str(tmp_path)]) == 0  # resumes: all skipped
+    records = {
+        path: path.stat().st_mtime_ns for path in (smoke_outputs / "fish_speed-smoke").glob("runs/*/result.json")
+    }
+    assert (
+        main(["reproduce", "fish_speed", "profile=smoke", "--outputs", str(smoke_outputs)]) == 0
+    )  # resumes: all skipped
     assert records and {path: path.stat().st_mtime_ns for path in records} == records  # no run was run again
 
 

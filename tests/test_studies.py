@@ -112,8 +112,8 @@ def drawn_figures(monkeypatch) -> dict[str, list[str]]:
 
 
 @pytest.mark.parametrize("study", STUDIES)
-def test_every_study_runs_at_smoke_scale(study, tmp_path, drawn_figures):
-    folder = tmp_path / study
+def test_every_study_runs_at_smoke_scale(study, smoke_outputs, drawn_figures):
+    folder = smoke_outputs / f"{study}-smoke"  # shared with the reproduce test: the runs of either are kept
     assert run_cli("run", f"study={study}", "profile=smoke", f"hydra.sweep.dir={folder}") == 0
     spec = load_study(list_studies()[study])
     summary = pd.read_csv(folder / "summary.csv")

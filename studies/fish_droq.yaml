@@ -3,7 +3,9 @@
 # harmonically and swim. Fig. 10 is one of the paper's robot experiments, so the study runs DroQ in two
 # protocols: the paper's simulator's RL episode (400 steps of 20 ms, [x, x', α, α'] observed: REFERENCE.md's
 # setting for "SAC at UTD 20 reaches 0.9-0.95 by 3,500 steps") and the robot's (128 steps of 50 ms, φc
-# observed too). Each run compares its best evaluated episode with square waves on the same task.
+# observed too). Each run compares its best evaluated episode with square waves on the same task. One robot
+# config serves both protocols, so the simulator's protocol steps the fish exactly at 10 ms, not by the paper's
+# backward Euler at 20 ms: fish_learning_integrators runs DroQ in the simulator's episodes under each scheme.
 # docs/studies/fish_droq.md: what earlier runs measured, and what holds the simulator's protocol back.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 10

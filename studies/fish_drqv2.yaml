@@ -4,12 +4,13 @@
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 5, 6b
 description: DrQ-v2 from pixels of the simulator's drawing swims near the best square wave
-runtime: "days a run (the paper's network, for a GPU); the cpu profile 63-68 minutes a seed on one core"
+runtime: "days a run (the paper's network, for a GPU); the cpu profile 63-68 minutes a seed alone on a core, about 4 hours with two runs to a core"
 robot: fish_ode
 task: swim_speed
 algo: drqv2
 evaluate: square_waves
 overrides:
+  robot.integrator: backward_euler  # paper: its simulator was "updated using the backward Euler integration scheme"
   task.observation: pixels  # the simulator's top view, drawn with numpy
   task.episode_s: 8.0  # the RL episode of the paper's simulator: 400 steps of 20 ms
   task.transient_s: 4.0  # mean speed and bang-bang fraction over the episode's second half

@@ -1,9 +1,10 @@
-# Issue 20's finding as a study: the fish's integrator decides how fast SAC and DroQ learn. The paper's simulator
-# used backward Euler at 20 ms; the anchors' bare-SB3 script semi-implicit Euler; bioswim's default integrates
-# servo and fin exactly. Each learner trains on the simulator's RL episodes (400 × 20 ms) under each scheme, and
-# is judged against the best square wave of the same task and scheme (evaluate: square_waves), so every ratio
-# is like-for-like. The curves are the point: where the paper's own scheme makes 3,500 env steps too few, the
-# figure shows it; no scheme is picked to make a claim hold.
+# Issue 20's question as a study: does the fish's integrator decide how fast SAC and DroQ learn (issue 20
+# saw it on one seed)? The paper's simulator used backward Euler at 20 ms; the anchors' bare-SB3 script
+# semi-implicit Euler; bioswim's default integrates servo and fin exactly. Each learner trains on the
+# simulator's RL episodes (400 × 20 ms) under each scheme, and is judged against the best square wave of the
+# same task and scheme (evaluate: square_waves), so every ratio is like-for-like. The curves are the point:
+# where the paper's own scheme makes 3,500 env steps too few, the figure shows it; no scheme is picked to
+# make a claim hold.
 paper: 001_13bf22cc4fc1e7fe.txt
 figure: Fig. 10
 description: SAC and DroQ learning curves on the simulator's episodes under each of the fish's three integrators

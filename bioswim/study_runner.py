@@ -72,12 +72,7 @@ class StudyRunner:
         plan = self.plan(overrides)
         count = len(plan.run_names)
         lines = [f"{plan.study.name}, profile {plan.profile}: {counted(count, 'run')} into {plan.sweep_dir}"]
-        shown = {
-            RUNS: "runs",
-            REPLACED: "finished with another config: refused, unless --force",
-            DONE: "finished: skipped",
-        }
-        lines += [f"  runs/{name}: {shown[state]}" for name, state in run_states(plan).items()]
+        lines += [f"  runs/{name}: {STATE_TEXT[state]}" for name, state in run_states(plan).items()]
         if plan.study.runtime and plan.profile == "full":
             lines.append(f"the full profile takes {plan.study.runtime} on the README's reference machine")
         return lines
@@ -205,7 +200,7 @@ class StudyRunner:
 
 
 RUNS, DONE, REPLACED = "runs", "finished", "replaced"  # what a planned run would do: run, be skipped, be refused
-STATE_TEXT = {
+STATE_TEXT = {  # how a dry run says each
     RUNS: "runs",
     DONE: "finished: skipped",
     REPLACED: "finished with another config: refused, unless --force",

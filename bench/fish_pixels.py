@@ -15,7 +15,7 @@ import types
 import gymnasium as gym
 import numpy as np
 import torch
-from stable_baselines3.common.logger import configure
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv
 from timing import in_abba_order, rate
 from torch import nn
@@ -68,7 +68,7 @@ def drqv2_model(before: bool) -> DrQv2:
     """DrQ-v2 with the cpu profile's network on the 84-px fish, 300 random transitions in its buffer."""
     env = make_drqv2_env(DummyVecEnv([lambda: gym.make("bioswim/FishSpeedPixels-v0", episode_s=8.0)]))
     model = DrQv2("CnnPolicy", env, policy_kwargs=CPU_NETWORK, batch_size=64, buffer_size=1000, seed=0)
-    model.set_logger(configure(None, []))
+    model.set_logger(Logger(folder=None, output_formats=[]))
     rng = np.random.default_rng(0)
     for _ in range(300):
         obs, next_obs = rng.integers(0, 256, (2, 1, *model.observation_space.shape), dtype=np.uint8)

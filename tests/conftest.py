@@ -1,5 +1,7 @@
 """Test session set-up: headless MuJoCo (EGL); fixtures `hydra_conf` (composing), `unlistable`, `smoke_outputs`.
 
+SB3's default logs (a model built with no log folder) go to a folder of pytest's (`sb3_default_logs`).
+
 MUJOCO_GL is set here so that it holds even when a test module imports mujoco before bioswim.
 """
 
@@ -45,3 +47,11 @@ def unlistable(monkeypatch):
 def smoke_outputs(tmp_path_factory) -> Path:
     """One outputs folder for the session's smoke studies (`<study>-smoke/`): each study runs once, then is skipped."""
     return tmp_path_factory.mktemp("outputs")
+
+
+@pytest.fixture(scope="session", autouse=True)
+def sb3_default_logs(tmp_path_factory):
+    """SB3 models that tests build with no log folder log here, not to a new /tmp/SB3-<time> folder each."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("SB3_LOGDIR", str(tmp_path_factory.mktemp("sb3_logs")))
+        yield

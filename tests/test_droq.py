@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 from stable_baselines3 import SAC
-from stable_baselines3.common.logger import configure
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.torch_layers import create_mlp
 from torch import nn
 
@@ -129,7 +129,7 @@ def test_an_update_is_sb3_sac_s_update_loss_for_loss():
             optimizer.state.clear()
     values = {}
     for name, model in [("sac", sac), ("ours", ours)]:
-        model.set_logger(configure(None, []))
+        model.set_logger(Logger(folder=None, output_formats=[]))
         np.random.seed(7)
         torch.manual_seed(7)
         model.train(gradient_steps=3, batch_size=32)
@@ -157,7 +157,7 @@ def test_a_policy_delay_updates_the_actor_and_its_coefficient_once_every_delay_c
     """REDQ's and DroQ's schedule: many critic updates, then one of the actor and α, after the delay's last."""
     model = droq(learning_starts=0, batch_size=8, policy_delay=5)
     model.learn(total_timesteps=20)  # fills the buffer
-    model.set_logger(configure(None, []))
+    model.set_logger(Logger(folder=None, output_formats=[]))
     model._n_updates = 0
     actor, critic, coefficient = parameters_of(model.actor), parameters_of(model.critic), model.log_ent_coef.item()
     model.train(gradient_steps=4, batch_size=8)

@@ -157,3 +157,20 @@ def test_normalized_run_replays_its_best_episode_from_the_saved_files(tmp_path):
     assert (tmp_path / "vecnormalize.pkl").is_file()
     _, replay = run_episode(fish_task(), learner.load_policy(fish_task(), tmp_path))
     np.testing.assert_array_equal(replay["command_deg"], tables["episode"]["command_deg"])
+
+
+@pytest.mark.parametrize("name", ["ppo", "sac"])
+def test_a_model_built_without_a_tensorboard_folder_writes_nothing(tmp_path, monkeypatch, name):
+    """SB3 logs to a new folder /tmp/SB3-<time> when given none: a learner built for the API or a bench must not."""
+    import getpass
+    import tempfile
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    monkeypatch.delenv("SB3_LOGDIR", raising=False)  # the test session's (conftest): SB3's own choice is under test
+    hyperparameters = {"learning_starts": 10} if name == "sac" else {"n_steps": 64, "batch_size": 64}
+    task = fish_task(episode_s=0.4, transient_s=0.2)
+    model = make_algo(name, n_envs=1, hyperparameters=hyperparameters).build(task, seed=0)
+    model.learn(64)
+    assert model.num_timesteps == 64
+    torch_cache = f"torchinductor_{getpass.getuser()}"  # torch's compile cache, made when torch._dynamo is imported
+    assert {entry.name for entry in tmp_path.iterdir()} <= {torch_cache}

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import yaml
 from pydantic import ConfigDict, PydanticSchemaGenerationError, TypeAdapter, ValidationError
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from bioswim.config import import_target
@@ -83,7 +84,7 @@ class SB3Learner:
             )
 
     def build(self, task, seed: int, tensorboard_dir: Path | None = None):
-        """The SB3 model on n_envs copies of the task.
+        """The SB3 model on n_envs copies of the task, logging to TensorBoard in `tensorboard_dir` or nowhere.
 
         The copies run as one batched env when the task has a batched path and n_envs > 1 (for one env the
         task's scalar step is faster), else as SB3's DummyVecEnv of Monitored copies, stepped in `env_threads`
@@ -107,7 +108,7 @@ class SB3Learner:
         algorithm = import_target(self.algorithm)
         if hasattr(algorithm, "wrap_env"):  # an algorithm that needs its own env wrappers (DrQ-v2: frame stack)
             env = algorithm.wrap_env(env)
-        return algorithm(
+        model = algorithm(
             policy_class(algorithm, self.policy),
             env,
             seed=seed,
@@ -117,6 +118,9 @@ class SB3Learner:
             verbose=0,
             **self.hyperparameters,
         )
+        if tensorboard_dir is None:  # SB3's own logger would make an empty folder /tmp/SB3-<time> at each learn
+            model.set_logger(Logger(folder=None, output_formats=[]))
+        return model
 
     def execute(self, task, seed: int, run_dir: Path) -> tuple[dict[str, float], dict[str, dict[str, np.ndarray]]]:
         """Learn and keep the best evaluated model: the best evaluation's metrics, and the run's tables.

@@ -1,5 +1,6 @@
 """Verdict tests of every claim check on hand-made summaries: it holds, fails, is inconclusive, and its edge case."""
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -75,6 +76,29 @@ def test_near_over_seeds_judges_each_seed_not_the_mean_of_ratios(values, verdict
 def test_every_run(values, statuses, verdict):
     frame = runs([{"e": v, "status": s} for v, s in zip(values, statuses, strict=True)])
     assert claims.every_run(frame, ["e"], "<=", 0.13).verdict == verdict
+
+
+@pytest.mark.parametrize(
+    ("value", "deterministic", "verdict"),
+    [(0.01, False, INCONCLUSIVE), (0.01, True, HOLDS), (0.5, False, FAILS)],  # one run passing decided (held before)
+)
+def test_one_run_decides_every_run_and_all_true_only_in_a_deterministic_study(value, deterministic, verdict):
+    frame = runs([{"e": value, "flag": value < 0.13}])
+    assert claims.every_run(frame, ["e"], "<=", 0.13, deterministic=deterministic).verdict == verdict
+    assert claims.all_true(frame, "flag", deterministic=deterministic).verdict == verdict
+
+
+def test_a_finished_run_without_a_value_leaves_the_mean_inconclusive():
+    """The two runs without a value were dropped, and the three left held the claim."""
+    result = claims.mean_over_seeds(ratio_rows([0.97, 0.98, 0.99, np.nan, np.nan]), "x", ">=", 0.95)
+    assert result.verdict == INCONCLUSIVE
+    assert result.measured["all runs"]["note"] == "2 of 5 finished runs have no x (NaN)"
+    assert claims.near_over_seeds(ratio_rows([1.0, np.nan]), "x", 1.0, 0.2).verdict == INCONCLUSIVE
+
+
+def test_every_run_counts_only_finished_runs_as_passing():
+    frame = runs([{"e": v, "status": s} for v, s in ((0.01, "ok"), (None, "failed"), (None, "failed"))])
+    assert claims.every_run(frame, ["e"], "<=", 0.13).measured["e"]["runs passing"] == "1 of 3"  # was "3 of 3"
 
 
 def test_every_run_counts_every_point_of_a_run():
@@ -215,6 +239,9 @@ def test_wins_at_fraction_is_inconclusive_from_one_seed_of_a_random_study():
         ([1.0, 3.0, 2.0], 3, HOLDS),
         ([1.0, 2.0, 3.0], 3, FAILS),  # the best at the sweep's edge: censored, no interior optimum shown
         ([1.0, 3.0, 2.0], 1, INCONCLUSIVE),  # one seed of a study that is not deterministic
+        ([1.0, 3.0, 3.0], 3, FAILS),  # a plateau reaching the edge: the peak may lie beyond it (held before)
+        ([3.0, 3.0, 1.0], 3, FAILS),  # its mirror image
+        ([1.0, 3.0, np.nan], 3, FAILS),  # the top value unmeasured: the best is at the edge of what was (held before)
     ],
 )
 def test_interior_optimum(speeds, seeds, verdict):
@@ -239,6 +266,8 @@ def stiffness_rows(curves: dict[float, list[float]]) -> pd.DataFrame:
         ({1.0: [1, 2, 3, 2, 1], 2.0: [1, 3, 2, 1, 0]}, FAILS),
         ({1.0: [1, 3, 2, 1, 0], 2.0: [1, 2, 3, 2, 1], 3.0: [0, 1, 2, 3, 4]}, INCONCLUSIVE),  # 5 Hz: the edge
         ({1.0: [1, 3, 2, 1, 0], 2.0: [1, 3, 2, 1, 0]}, FAILS),  # the edge: an optimum that stays is no rise
+        ({1.0: [1, 3, 2, 1, 0], 2.0: [1, 2, 3, 2, 3]}, INCONCLUSIVE),  # 2.0's peak ties its edge: censored
+        ({1.0: [1, 3, 2, 1, 0], 2.0: [np.nan] * 5, 3.0: [0, 1, 2, 3, 1]}, HOLDS),  # 2.0 unmeasured: 1.0 → 3.0
     ],
 )
 def test_optimum_moves_with(curves, verdict):

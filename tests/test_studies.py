@@ -129,6 +129,8 @@ def test_every_study_runs_at_smoke_scale(study, smoke_outputs, drawn_figures):
     assert [c["id"] for c in claims] == [c.id for c in spec.claims]
     assert all(set(c) >= REQUIRED_CLAIM_KEYS and c["ok"] == (c["verdict"] == "holds") for c in claims)
     assert all(c["verdict"] in ("holds", "fails", "inconclusive") for c in claims)
+    unread = [c["id"] for c in claims if str(c["measured"]).startswith("no finished run has")]
+    assert unread == [], f"claims naming a column no run writes (a typo in the study file?): {unread}"
     for figure in spec.figures:
         assert (folder / "figures" / figure.file).stat().st_size > 0
         assert drawn_figures.get(figure.file) == [], f"{figure.file}: {drawn_figures.get(figure.file, 'not drawn')}"

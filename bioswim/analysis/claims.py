@@ -116,9 +116,12 @@ def run_means(summary: pd.DataFrame, metric: str, by, where, statistic) -> tuple
     """Per group of `by` (of the rows of `where`): the interval of a per-run statistic of the metric; runs used."""
     intervals, used = {}, 0
     for label, group in groups_of(select_rows(summary, where), list(by)):
-        values = per_run(group, metric)
+        values, finished = per_run(group, metric), runs_in(ok_runs(group))
         used += len(values)
-        intervals[label] = mean_interval(statistic(values)) if len(values) else "no finished runs"
+        if len(values) < finished:  # a finished run without a value may be the counterexample: none is dropped
+            intervals[label] = f"{finished - len(values)} of {finished} finished runs have no {metric} (NaN)"
+        else:
+            intervals[label] = mean_interval(statistic(values)) if len(values) else "no finished runs"
     return intervals, used
 
 
@@ -126,7 +129,7 @@ def mean_over_seeds(
     summary: pd.DataFrame,
     metric: str,
     op: str,
-    threshold: float,
+    threshold: float | list[float],
     by: list[str] = (),
     where: dict[str, Any] | None = None,
     deterministic: bool = False,
@@ -169,11 +172,13 @@ def every_run(
     threshold,
     by: list[str] = (),
     where: dict[str, Any] | None = None,
+    deterministic: bool = False,
 ) -> ClaimResult:
     """Every listed metric meets the threshold in every planned run, per group of `by`; measured: the range.
 
     One run that does not is a counterexample (fails); when all finished runs do but some planned runs did
-    not finish, the claim is inconclusive. Every row of a run counts (a run's points each).
+    not finish, or the one run of a study that is not deterministic does, the claim is inconclusive. Every
+    row of a run counts (a run's points each).
     """
     text = threshold_text(op, threshold)
     measured, verdicts, used = {}, [], 0
@@ -186,9 +191,10 @@ def every_run(
             values = pd.to_numeric(runs[metric], errors="coerce")
             passing = passes(values, op, threshold)
             failing = runs_in(runs[~passing.to_numpy()])
-            verdict = FAILS if failing else HOLDS if runs_in(runs) == planned > 0 else INCONCLUSIVE
+            decides = runs_in(runs) == planned > (0 if deterministic else 1)
+            verdict = FAILS if failing else HOLDS if decides else INCONCLUSIVE
             entry = {"min": float(values.min()), "max": float(values.max())} if len(values) else {}
-            entry.update({"runs passing": f"{planned - failing} of {planned}", "verdict": verdict})
+            entry.update({"runs passing": f"{runs_in(runs) - failing} of {planned}", "verdict": verdict})
             measured[f"{metric} ({label})" if by else metric] = entry
             verdicts.append(verdict)
     expected = f"{', '.join(metrics)} {text} in every run{selection_text(where)}"
@@ -196,9 +202,17 @@ def every_run(
 
 
 def all_true(
-    summary: pd.DataFrame, metric: str, by: list[str] = (), where: dict[str, Any] | None = None
+    summary: pd.DataFrame,
+    metric: str,
+    by: list[str] = (),
+    where: dict[str, Any] | None = None,
+    deterministic: bool = False,
 ) -> ClaimResult:
-    """A yes/no metric is true in every planned run (of `where`); measured is how many, per group of `by`."""
+    """A yes/no metric is true in every planned run (of `where`); measured is how many, per group of `by`.
+
+    A run where it is false fails the claim; from unfinished runs, or from the one run of a study that is not
+    deterministic, it is inconclusive.
+    """
     rows = select_rows(summary, where)
     measured, verdicts, used = {}, [], 0
     for label, group in groups_of(rows, list(by)):
@@ -209,7 +223,8 @@ def all_true(
         flags = row_flags.groupby(runs["run"]).all() if "run" in runs else row_flags  # a run's every row
         true = int(flags.sum())
         used += len(flags)
-        verdict = FAILS if true < len(flags) else HOLDS if len(flags) == planned and planned else INCONCLUSIVE
+        decides = len(flags) == planned > (0 if deterministic else 1)
+        verdict = FAILS if true < len(flags) else HOLDS if decides else INCONCLUSIVE
         measured[label] = {"true": f"{true} of {planned}", "verdict": verdict}
         verdicts.append(verdict)
     expected = f"{metric} in every run{selection_text(where)}"
@@ -227,7 +242,7 @@ def ratio_between(
     numerator: dict[str, Any],
     denominator: dict[str, Any],
     op: str,
-    threshold: float,
+    threshold: float | list[float],
     by: list[str] = (),
     deterministic: bool = False,
 ) -> ClaimResult:

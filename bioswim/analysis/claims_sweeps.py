@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
 import pandas as pd
+from annotated_types import Len
 
 from bioswim.analysis.claims import ClaimResult, groups_of, judged, runs_in, select_rows, selection_text
 from bioswim.analysis.statistics import (
@@ -41,7 +42,7 @@ def seed_curves(rows: pd.DataFrame, metric: str, keys: list[str], also: tuple[st
 def wins_at_fraction(
     summary: pd.DataFrame,
     metric: str,
-    contender: dict[str, Any],
+    contender: Annotated[dict[str, Any], Len(1, 1)],
     over: str,
     by: list[str],
     min_fraction: float,
@@ -79,11 +80,19 @@ def wins_at_fraction(
 
 
 def seed_optima(rows: pd.DataFrame, metric: str, over: str) -> list[tuple[float, bool]]:
-    """Per seed: the value of `over` where the metric is highest, and whether it is at the swept range's edge."""
+    """Per seed: the value of `over` where the metric is highest, and whether that optimum is censored.
+
+    Censored: at an edge of the values measured (a value whose metric is NaN was not measured), or tied with
+    an edge's metric, so the curve may peak at or beyond the edge. A seed with no measured value gives none.
+    """
     optima = []
     for _, curve in seed_curves(rows, metric, [over]):
+        curve = curve.dropna(subset=[metric]).sort_values(over)
+        if curve.empty:
+            continue
         best = float(curve.loc[curve[metric].idxmax(), over])
-        optima.append((best, not curve[over].min() < best < curve[over].max()))
+        at_edge = not curve[over].iloc[0] < best < curve[over].iloc[-1]
+        optima.append((best, at_edge or bool(curve[metric].iloc[[0, -1]].max() >= curve[metric].max())))
     return optima
 
 
@@ -145,10 +154,11 @@ def optimum_moves_with(
     rows = ok_runs(select_rows(summary, where))
     measured, verdicts = {}, []
     for seed, seed_rows in rows.groupby("seed", sort=True) if not rows.empty else []:
-        optima = {value: seed_optima(group, metric, over)[0] for value, group in seed_rows.groupby(along, sort=True)}
+        found = {value: seed_optima(group, metric, over) for value, group in seed_rows.groupby(along, sort=True)}
+        optima = {value: per_seed[0] for value, per_seed in found.items() if per_seed}  # a value with none measured
         verdict = rising_verdict(list(optima.values())) if len(optima) >= 2 else INCONCLUSIVE
         measured[f"seed={seed}"] = {
-            group_label([along], value): f"{best:g}" + (" (at the sweep's edge: censored)" if edge else "")
+            group_label([along], value): f"{best:g}" + (" (at or tied with the sweep's edge: censored)" if edge else "")
             for value, (best, edge) in optima.items()
         }
         measured[f"seed={seed}"]["verdict"] = verdict

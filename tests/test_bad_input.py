@@ -6,6 +6,7 @@ Each case runs the real console script in a subprocess.
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -236,6 +237,15 @@ def test_study_with_unknown_top_level_key(tmp_path: Path) -> None:
             ["claims.0.tolerance.reason", "required"],
         ),
         (("      min_fraction: 1.0", "      min_fraction: 1.0\n      op: =>"), ["square_fastest", "check.op", ">=, >"]),
+        (
+            ("      min_fraction: 1.0", "      min_fraction: 1.0\n      op: within\n      threshold: 0.8"),
+            ["square_fastest", "check.threshold 0.8", "op within takes [low, high]"],
+        ),
+        (
+            ("      min_fraction: 1.0", "      min_fraction: 1.0\n      op: '>='\n      threshold: [0.5, 0.8]"),
+            ["square_fastest", "check.threshold [0.5, 0.8]", "op >= takes one number"],
+        ),
+        (("  - file: speed_vs_frequency.png", "  - file: ../../escaped.png"), ["figures.0.file", "plain file name"]),
     ],
 )
 def test_study_with_a_bad_claim(tmp_path: Path, change: tuple[str, str], expected: list[str]) -> None:
@@ -323,6 +333,19 @@ def test_another_study_s_folder_is_refused_and_kept(tmp_path: Path) -> None:
     result = run_bioswim(tmp_path, "study=fish_ppo", sweep_dir=theirs)
     assert_bad_input(result, tmp_path, "study folder of fish_speed", "fish_ppo a folder of its own")
     assert snapshot(tmp_path) == before
+
+
+def test_a_narrower_sweep_into_a_study_folder_is_refused_and_its_report_kept(tmp_path: Path) -> None:
+    """A rerun of one frequency into a 3-frequency folder once rewrote its report and summary from that one run."""
+    folder = tmp_path / "swept"
+    assert run_bioswim(tmp_path, "study=fish_speed", sweep_dir=folder).returncode == 0
+    before = snapshot(tmp_path)
+    result = run_bioswim(tmp_path, "study=fish_speed", "algo.frequency_hz=1.4", sweep_dir=folder)
+    assert_bad_input(result, tmp_path, "holds 6 run(s) of its earlier command that this one leaves out", "own folder")
+    assert snapshot(tmp_path) == before
+    wider = run_bioswim(tmp_path, "study=fish_speed", "algo.frequency_hz=0.4,1.4,3.0,4.0", sweep_dir=folder)
+    assert wider.returncode == 0, wider.stderr  # a sweep that keeps every run the folder holds goes on
+    assert len(json.loads((folder / "sweep.json").read_text())["runs"]) == 12
 
 
 def test_a_folder_left_by_a_sweep_stopped_before_its_plan_is_taken(tmp_path: Path) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -123,6 +124,46 @@ def test_a_study_file_with_an_empty_sweep_list_is_a_config_error(
     assert message.startswith(f"study file {path}: sweep: ")
     assert f"sweep of {empty_key} has no values" in message
     assert "\n" not in message
+
+
+FIGURE = {"title": "a title", "caption": "a caption", "plot": {"_target_": "bioswim.analysis.plots.learning_curve"}}
+# a figure file that leaves the study's figures/ folder, or is not a PNG file name
+figure_escapes = st.builds(
+    lambda head, tail: f"{head}{tail}.png", st.sampled_from(["../", "../../", "/tmp/", "sub/", "./", "a/../"]), strings
+) | strings.filter(lambda name: not name.endswith(".png"))
+
+
+@SETTINGS
+@given(figure_escapes)
+@example("../../escaped.png")
+@example("/tmp/abs.png")
+@example(".hidden.png")
+def test_a_figure_file_that_is_not_a_plain_png_name_is_a_config_error(study_dir: Path, name: str) -> None:
+    """A figure's file once took any path: `../../escaped.png` was drawn outside the study folder."""
+    data = {k: v for k, v in REQUIRED.items() if k != "name"} | {"figures": [{"file": name, **FIGURE}]}
+    path = study_dir / "figure.yaml"
+    path.write_text(yaml.safe_dump(data, allow_unicode=True, sort_keys=False))
+    with pytest.raises(ConfigError) as info:
+        load_study(path)
+    assert str(info.value).startswith(f"study file {path}: figures.0.file: ")
+    assert "give a plain file name ending in .png" in str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        ({"figures": [{"file": "a.png", **FIGURE}, {"file": "a.png", **FIGURE}]}, "figures: Value error, two figures"),
+        ({"deterministic": ""}, "deterministic: Value error, '': say why one seed decides"),
+        ({"deterministic": "false"}, "deterministic: Value error, 'false': say why one seed decides"),
+    ],
+)
+def test_twin_figure_files_and_a_deterministic_without_a_reason_are_config_errors(
+    study_dir: Path, extra: dict, message: str
+) -> None:
+    path = study_dir / "twins.yaml"
+    path.write_text(yaml.safe_dump({k: v for k, v in REQUIRED.items() if k != "name"} | extra, sort_keys=False))
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        load_study(path)
 
 
 @SETTINGS

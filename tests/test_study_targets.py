@@ -23,6 +23,15 @@ MISTAKES = {  # (text in fish_speed.yaml, its replacement, what the error names)
     "a claim's argument": ("min_fraction: 1.0", "min_fractoin: 1.0", ["unknown argument min_fractoin", "allowed:"]),
     "a figure's argument": ("hue: waveform", "hew: waveform", ["figures[0]", "unknown argument hew"]),
     "a table's function": ("tables.optimum_table", "tables.optimum_tabel", ["tables[0]", "optimum_tabel"]),
+    # values of the wrong type, once read at aggregation: `by` as characters ("no finished run has 'a'"), a
+    # contender of two keys as a traceback
+    "a list given as one name": ("by: [amplitude_deg]", "by: amplitude_deg", ["by='amplitude_deg'", "list[str]"]),
+    "a contender of two keys": (
+        "contender: {waveform: square}",
+        "contender: {waveform: square, amplitude_deg: 40}",
+        ["claims[0] (square_fastest).check", "contender=", "max_length=1"],
+    ),
+    "a number given as text": ("min_fraction: 1.0", "min_fraction: all", ["min_fraction='all'", "float"]),
 }
 
 

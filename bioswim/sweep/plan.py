@@ -151,6 +151,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
     plan.run_names = [
         get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in plan.jobs
     ]
+    _check_runs_kept(sweep_dir, plan.run_names)
     long_name = next((name for name in plan.run_names if len(name.encode()) > NAME_MAX), None)
     if long_name is not None:
         raise ConfigError(
@@ -279,6 +280,20 @@ def _check_study_folder(path: Path, study: str) -> None:
         raise ConfigError(
             f"hydra.sweep.dir={path} holds files but is not a study folder (no {PLAN}; it holds {others[0]!r}"
             f"{f' and {len(others) - 1} more' if len(others) > 1 else ''}): give a new or empty folder"
+        )
+
+
+def _check_runs_kept(path: Path, run_names: list[str]) -> None:
+    """Refuse a sweep that leaves out runs the folder's plan holds: its report would silently drop them."""
+    if not (path / PLAN).is_file():
+        return
+    recorded = read_plan(path)
+    dropped = [name for name in recorded["runs"] if name not in set(run_names)]
+    if dropped:
+        raise ConfigError(
+            f"hydra.sweep.dir={path} holds {len(dropped)} run(s) of its earlier command that this one leaves out "
+            f"({dropped[0]}{', ...' if len(dropped) > 1 else ''}), and its report would drop them: rerun that "
+            f"command ({' '.join(recorded['command'])}), widen this one to include them, or give it its own folder"
         )
 
 

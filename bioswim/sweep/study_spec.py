@@ -76,10 +76,23 @@ class Claim(Strict):
     def _paper_claims_are_quoted(self) -> Claim:
         if self.kind == "paper" and not self.paper.strip():
             raise ValueError(f"claim {self.id}: a paper claim quotes the paper (paper: ...); else kind: bioswim")
-        op = self.check.kwargs().get("op")
-        if op is not None and op not in OPERATORS:
-            raise ValueError(f"claim {self.id}: check.op {op!r}; allowed: {', '.join(OPERATORS)}")
+        arguments = self.check.kwargs()
+        if "op" in arguments and arguments["op"] not in OPERATORS:
+            raise ValueError(f"claim {self.id}: check.op {arguments['op']!r}; allowed: {', '.join(OPERATORS)}")
+        if "op" in arguments and "threshold" in arguments:
+            check_threshold(self.id, arguments["op"], arguments["threshold"])
         return self
+
+
+def check_threshold(claim_id: str, op: str, threshold: Any) -> None:
+    """A check's threshold is one number, or a [low, high] pair for op `within`."""
+    numbers = threshold if isinstance(threshold, list) else [threshold]
+    if not all(isinstance(x, int | float) and not isinstance(x, bool) for x in numbers):
+        raise ValueError(f"claim {claim_id}: check.threshold {threshold!r}: give numbers")
+    if op == "within" and not (len(numbers) == 2 and numbers[0] <= numbers[1] and isinstance(threshold, list)):
+        raise ValueError(f"claim {claim_id}: check.threshold {threshold!r}: op within takes [low, high], low ≤ high")
+    if op != "within" and isinstance(threshold, list):
+        raise ValueError(f"claim {claim_id}: check.threshold {threshold!r}: op {op} takes one number")
 
 
 class Value(Strict):
@@ -93,10 +106,17 @@ class Value(Strict):
     measure: Callable_
 
 
+def figure_file(name: str) -> str:
+    """A figure's file: a plain PNG file name, drawn into the study folder's figures/ (an SVG beside it)."""
+    if Path(name).name != name or name.startswith(".") or Path(name).suffix != ".png":
+        raise ValueError(f"{name!r}: give a plain file name ending in .png (drawn into the study's figures/)")
+    return name
+
+
 class Figure(Strict):
     """A figure of the study: the file it is drawn to, its title, its caption and the plot function that draws it."""
 
-    file: str
+    file: Annotated[str, AfterValidator(figure_file)]
     title: str  # drawn above the figure: what it shows, and the paper's figure it reproduces
     caption: str  # the report's line under it: how it is drawn
     plot: Callable_
@@ -168,6 +188,21 @@ class StudySpec(Strict):
         if not seeds or min(seeds) < 0:
             raise ValueError("seeds must list at least one non-negative integer")
         return seeds
+
+    @field_validator("deterministic")
+    @classmethod
+    def _deterministic_says_why(cls, reason: str | None) -> str | None:
+        if reason is not None and len(reason.split()) < 3:
+            raise ValueError(f"{reason!r}: say why one seed decides, in a sentence (or leave deterministic out)")
+        return reason
+
+    @field_validator("figures")
+    @classmethod
+    def _figure_files_differ(cls, figures: list[Figure]) -> list[Figure]:
+        twice = repeated([figure.file for figure in figures])
+        if twice is not None:
+            raise ValueError(f"two figures draw to {twice!r}; give each its own file")
+        return figures
 
     def profile_description(self, profile: str) -> str:
         """What a profile is, in one line: `full` is paper scale; `smoke` says that its verdicts are no reproduction."""

@@ -8,7 +8,10 @@ one line, not a traceback after hours of runs.
 from __future__ import annotations
 
 import inspect
+import typing
 from pathlib import Path
+
+from pydantic import PydanticSchemaGenerationError, TypeAdapter, ValidationError
 
 from bioswim.config import import_target
 from bioswim.errors import ConfigError
@@ -40,6 +43,7 @@ def check_targets(spec: StudySpec, path: Path) -> None:
         except (TypeError, ValueError):
             continue  # a builtin without a signature: nothing to check its arguments against
         check_arguments(signature, callable_, PASSED_FIRST[kind], f"study file {path}: {where}")
+        check_argument_types(function, callable_, f"study file {path}: {where}")
 
 
 def check_arguments(signature: inspect.Signature, callable_: Callable_, passed_first: int, where: str) -> None:
@@ -56,3 +60,22 @@ def check_arguments(signature: inspect.Signature, callable_: Callable_, passed_f
         signature.bind(*([None] * passed_first), **callable_.kwargs())
     except TypeError as exc:
         raise ConfigError(f"{where}: {callable_.target}: {exc}; its arguments: {', '.join(allowed)}") from None
+
+
+def check_argument_types(function, callable_: Callable_, where: str) -> None:
+    """Refuse an argument whose value does not fit the function's annotation (`by: gait` for `by: list[str]`)."""
+    try:
+        hints = typing.get_type_hints(function, include_extras=True)
+    except (NameError, TypeError):  # an annotation that does not resolve here: nothing to check against
+        return
+    for name, value in callable_.kwargs().items():
+        if name not in hints:
+            continue
+        try:
+            TypeAdapter(hints[name]).validate_python(value)
+        except PydanticSchemaGenerationError:
+            continue  # a type pydantic cannot check
+        except ValidationError as exc:
+            shown = str(hints[name]).replace("typing.", "")
+            reason = exc.errors()[0]["msg"]
+            raise ConfigError(f"{where}: {name}={value!r}: {reason}; {callable_.target} takes {shown}") from None

@@ -102,6 +102,21 @@ def test_a_restored_model_has_the_saved_weights_optimizers_buffer_normalizer_and
     assert restored.ret_rms.count == normalizer.ret_rms.count
 
 
+def test_a_restored_d3qn_keeps_its_loss_curve_and_its_target_update_clock(tmp_path):
+    """A resumed beaver run once began its Fig. 8 loss curve again at step 1, its target updates out of phase."""
+    folder = run_folder(tmp_path, "run")
+    task = make_task("swim_speed", "fish_ode", amplitude_deg=30.0, episode_s=0.4, transient_s=0.2, action="discrete")
+    learner = make_algo("d3qn", hyperparameters={"learning_starts": 20, "batch_size": 16})
+    model = learner.build(task, seed=0)
+    model.learn(150)
+    Checkpoint(folder).save(model, {})
+    fresh = learner.build(task, seed=1)
+    Checkpoint(folder).restore(fresh)
+    assert len(model.loss_history) == model._n_updates == 130
+    assert fresh.loss_history == model.loss_history
+    assert fresh._n_calls == model._n_calls == 150  # SB3's DQN updates its target when _n_calls % 80 == 0
+
+
 @pytest.mark.parametrize(("buffer_size", "chunks"), [(1000, 2), (50, 1)])
 def test_the_buffer_goes_to_disk_in_chunks_of_what_was_added_until_it_wraps(tmp_path, buffer_size, chunks):
     folder = run_folder(tmp_path, "run")

@@ -174,3 +174,13 @@ def test_a_model_built_without_a_tensorboard_folder_writes_nothing(tmp_path, mon
     assert model.num_timesteps == 64
     torch_cache = f"torchinductor_{getpass.getuser()}"  # torch's compile cache, made when torch._dynamo is imported
     assert {entry.name for entry in tmp_path.iterdir()} <= {torch_cache}
+
+
+def test_the_training_record_keeps_the_task_s_rewards_when_the_learner_sees_normalized_ones(tmp_path):
+    """With normalize_rewards (DroQ's default) the record once held VecNormalize's scaled rewards, 100-1000× them."""
+    learner = make_algo("droq", total_steps=100, eval_every_steps=100, hyperparameters={"learning_starts": 20})
+    assert learner.normalize_rewards
+    _, tables = learner.execute(fish_task(episode_s=0.4, transient_s=0.2), seed=0, run_dir=tmp_path)
+    model = load_model(tmp_path, algorithm=learner.algorithm, best=False)
+    monitored = [episode["r"] for episode in model.ep_info_buffer]  # Monitor's returns: the task's own rewards
+    np.testing.assert_allclose(tables["training_episodes"]["episode_return"], monitored, rtol=1e-5, atol=1e-6)

@@ -111,7 +111,9 @@ class TrainingRecord(BaseCallback):
 
     def _on_step(self) -> bool:
         info = self.locals["infos"][0]
-        reward = float(self.locals["rewards"][0])
+        normalizer = self.model.get_vec_normalize_env()  # the learner sees scaled rewards; the record keeps the task's
+        rewards = self.locals["rewards"] if normalizer is None else normalizer.get_original_reward()
+        reward = float(rewards[0])
         self.steps["env_step"].append(self.num_timesteps)
         self.steps["episode"].append(self._episode)
         self.steps["reward"].append(reward)

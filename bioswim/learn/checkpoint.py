@@ -183,8 +183,12 @@ def env_steps(run_dir: Path) -> int:
 
 
 def counters_of(model) -> dict[str, Any]:
-    """The model's counters that its saved file does not restore into a model built anew."""
-    names = ("num_timesteps", "_n_updates", "_episode_num", "ep_info_buffer", "ep_success_buffer")
+    """The model's counters that its saved file does not restore into a model built anew.
+
+    DQN's `_n_calls` times its target updates; D3QN's `loss_history` is the run's loss curve (Fig. 8).
+    """
+    names = ("num_timesteps", "_n_updates", "_n_calls", "_episode_num", "ep_info_buffer", "ep_success_buffer")
+    names += ("loss_history",)
     counters = {name: getattr(model, name) for name in names if hasattr(model, name)}
     if hasattr(model, "exploration_rate"):
         counters["exploration_rate"] = model.exploration_rate

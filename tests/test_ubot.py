@@ -337,3 +337,17 @@ def test_configs_compose_and_differ_only_in_the_tail(hydra_conf):
     robots = {name: instantiate(node) for name, node in nodes.items()}
     assert robots["ubot_rect"].tail_shape == "rectangular" and robots["ubot_inclined"].tail_shape == "inclined"
     assert fin_side_area(robots["ubot_inclined"].model) < fin_side_area(robots["ubot_rect"].model)
+
+
+def test_a_swim_s_return_is_its_mean_speed_over_the_measurement_window():
+    """Each step once paid the head's speed from the start, so a learner's return counted the start-up."""
+    from bioswim.entries import make_task
+    from bioswim.evaluate.episodes import run_episode
+
+    task = make_task("ubot_swim", "ubot_rect")
+    robot = task.robot
+    times = task.command_times()
+    actions = iter(np.sin(2 * np.pi * 4.0 * times[:, None] - LAG * np.arange(robot.actuator_count)))
+    metrics, _ = run_episode(task, lambda observation: next(actions))  # a head-to-tail wave at 4 Hz, full voltage
+    assert metrics["episode_return"] == pytest.approx(metrics["mean_speed"], rel=1e-9)
+    assert metrics["mean_speed"] > 2e-3

@@ -2,7 +2,9 @@
 
 The paper's system ran at 20 Hz: every 50 ms the laptop sent the CPG's voltages to the coils and the camera
 read the head's position. So a control step holds the voltages of all actuators for `control_dt_s`, and the
-reward of a swim is the head's mean forward speed over its last `measure_s` seconds (10 s swims, last 3 s).
+reward of a swim is the head's mean forward speed over its last `measure_s` seconds (10 s swims, last 3 s):
+a step pays its forward progress over `measure_s` inside that window and nothing before it, so a swim's
+return is that reward.
 """
 
 from __future__ import annotations
@@ -39,6 +41,8 @@ class UBotSwim(gym.Env):
         self.episode_steps = round(episode_s / control_dt_s)
         self.measure_s = measure_s
         self.transient_s = episode_s - measure_s
+        # the last step before the measurement window, as episode_metrics' mean_speed finds its start
+        self._window_start = int(np.searchsorted(self.control_times(), self.transient_s))
         self.speed_bound_m_s = speed_bound_m_s
         joints = robot.actuator_count
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(joints,), dtype=np.float32)
@@ -82,13 +86,14 @@ class UBotSwim(gym.Env):
         return self._observation(), {}
 
     def step(self, action):
-        """Hold the voltages for one control step; reward is the head's forward speed over that step."""
+        """Hold the voltages for one control step; reward: its forward progress over `measure_s`, in the window."""
         normalized = np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0)
         self.robot.step(normalized * self.robot.voltage_limit_v, self.nstep)
         x = float(self.robot.head_position()[0])
-        reward = (x - self._last_x) / self.control_dt_s
-        if not abs(reward) <= self.speed_bound_m_s:
-            raise Diverged(f"head speed {reward!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
+        speed = (x - self._last_x) / self.control_dt_s
+        if not abs(speed) <= self.speed_bound_m_s:
+            raise Diverged(f"head speed {speed!r} m/s left the bound ±{self.speed_bound_m_s} m/s")
+        reward = (x - self._last_x) / self.measure_s if self._count > self._window_start else 0.0
         self._last_x = x
         self._count += 1
         return self._observation(), reward, False, self._count >= self.episode_steps, {}

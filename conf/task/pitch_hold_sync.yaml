@@ -26,7 +26,7 @@ action_center: 0.0  # the loop that is the plain gait; paper: eq. 17's act_max i
 action_frame: leg  # the paper's eq. 18: its equal slopes move both feet alike only in each leg's own frame (servo frame: they cancel)
 weight_pitch: 1.0  # w_p of eq. 11; chosen (the paper gives no weights)
 weight_reach: 1.0  # w_r of eq. 12; chosen
-weight_stroke: 0.2  # w_a of eq. 15 (synchronous only); chosen
+weight_stroke: 0.2  # w_a of eq. 15 (synchronous only); chosen. r_a is eq. 15 as printed, e^(back_time − pull_time) of the control step; the action loops offset the joint targets and leave the stroke's timing to the gait, so here r_a follows the gait's phase, the same under every action
 weight_reward_trend: 0.2  # w_er of eq. 13; chosen
 weight_pitch_trend: 0.5  # w_ep of eq. 14; chosen
 settle_s: 0.0  # the plain gait paddles this long before an episode's first step; paper: its 100 test steps are a swim from rest

@@ -58,3 +58,18 @@ def test_render_writes_one_frame_per_subsampled_step(tmp_path):
 def test_render_of_a_folder_that_is_not_a_run_is_bad_input(tmp_path, capsys):
     assert main(["render", str(tmp_path)]) == 2
     assert capsys.readouterr().err.startswith("bioswim: error:")
+
+
+def test_the_registered_pixel_env_keeps_the_fish_in_view_for_its_whole_episode():
+    """With the task's 40-s default episode the fish left the 4-m view at step 662: then every frame was water."""
+    import gymnasium as gym
+
+    env = gym.make("bioswim/FishSpeedPixels-v0")
+    task = env.unwrapped
+    assert task.episode_steps == 400  # the paper's simulator: 400 steps of 20 ms
+    observation, _ = env.reset(seed=0)
+    for step in range(task.episode_steps):  # the fastest gait: a full-amplitude square wave at 1.4 Hz
+        action = np.array([1.0 if (step * task.control_dt_s * 1.4) % 1.0 < 0.5 else -1.0], dtype=np.float32)
+        observation, *_ = env.step(action)
+        assert colour_mask(observation[..., -3:], BODY).any(), f"the fish left the view at step {step}"
+    env.close()

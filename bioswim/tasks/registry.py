@@ -22,7 +22,13 @@ FISH_VECTOR = "bioswim.tasks.swim_speed_vector:make_fish_speed_vector"  # the OD
 ENVS: dict[str, dict[str, Any]] = {  # id → the task and robot entries (conf/), and keys of its own
     "bioswim/FishSpeed-v0": {"task": "swim_speed", "robot_entry": "fish_ode"},
     "bioswim/FishSpeedDiscrete-v0": {"task": "swim_speed", "robot_entry": "fish_ode", "action": "discrete"},
-    "bioswim/FishSpeedPixels-v0": {"task": "swim_speed", "robot_entry": "fish_ode", "observation": "pixels"},
+    "bioswim/FishSpeedPixels-v0": {  # the simulator's RL episode (400 × 20 ms): its 4-m view holds the fish
+        "task": "swim_speed",
+        "robot_entry": "fish_ode",
+        "observation": "pixels",
+        "episode_s": 8.0,
+        "transient_s": 4.0,
+    },
     "bioswim/FishSpeedMuJoCo-v0": {"task": "swim_speed", "robot_entry": "fish_mujoco"},
     "bioswim/UBotSwim-v0": {"task": "ubot_swim", "robot_entry": "ubot_rect"},
     "bioswim/BeaverPitch-v0": {"task": "pitch_hold_sync", "robot_entry": "beaver"},

@@ -31,18 +31,22 @@ UNICODE_LATEX = {  # the symbols bioswim's tables use, for pdfLaTeX (which has n
     "κ": r"$\kappa$", "λ": r"$\lambda$", "ν": r"$\nu$", "ρ": r"$\rho$", "ζ": r"$\zeta$", "ξ": r"$\xi$",
     "“": "``", "”": "''", "‘": "`", "’": "'", "…": r"\ldots{}", "′": "'", "″": "''",
 }  # fmt: skip
-CLAIM_COLUMNS = ("claim", "kind", "figure", "paper value", "threshold", "measured (95% interval)", "runs", "verdict")
+CLAIM_COLUMNS = (
+    "claim", "kind", "figure", "text", "the paper", "paper value", "threshold", "measured (95% interval)", "runs",
+    "verdict",
+)  # fmt: skip
 TABLES = "tables"  # the folder the tables go to, inside the study folder
 EXPORTED = ".exported.json"  # in TABLES: the digest of each file export wrote, so an edited one is not replaced
 
 
 def claims_frame(claims: list[dict]) -> pd.DataFrame:
-    """One row per claim: id, kind, the paper's value, the threshold, the measured value and interval, verdict."""
+    """One row per claim: id, kind, figure, what it says, the paper's words and value, threshold, measured, verdict."""
     rows = []
     for claim in claims:
         cells = claim_cells(claim)
         shown = (cells["paper value"], cells["threshold"], cells["measured"], cells["runs"])
-        rows.append((claim["id"], claim["kind"], claim["figure"], *shown, claim["verdict"]))
+        quoted = claim["paper"] or "— (bioswim's own check)"
+        rows.append((claim["id"], claim["kind"], claim["figure"], claim["text"], quoted, *shown, claim["verdict"]))
     return pd.DataFrame(rows, columns=list(CLAIM_COLUMNS))
 
 

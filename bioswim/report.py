@@ -58,7 +58,10 @@ def study_tables(spec, summary: pd.DataFrame) -> list[tuple[str, pd.DataFrame | 
             title = table_spec.kwargs().get("title") or f"Table {number}"
             tables.append((title, f"Not computed: no finished run has {missing}."))
             continue
-        tables.append((table.attrs.get("title", f"Table {number}"), table))
+        title = table.attrs.get("title", f"Table {number}")
+        if table.index.name is not None:  # a table keyed by its rows (cross_table): the key is shown as a column
+            table = table.reset_index()
+        tables.append((title, table))
     return tables
 
 

@@ -15,7 +15,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from bioswim.analysis.claims import ClaimResult, runs_in, select_rows
+from bioswim.analysis.claims import ClaimResult, runs_in, select_rows, threshold_text
 from bioswim.analysis.figure_files import figure_mark, figure_title, placeholder_figure
 from bioswim.analysis.statistics import HOLDS, INCONCLUSIVE
 from bioswim.config import import_target
@@ -173,7 +173,8 @@ def check_claims(spec: StudySpec, summary: pd.DataFrame) -> list[dict[str, Any]]
             result: ClaimResult = function(summary, **accepted(function, kwargs, spec.deterministic is not None))
         except KeyError as exc:  # a column no finished run wrote: nothing to decide the claim on
             name = claim.check.target.rsplit(".", 1)[-1]
-            result = ClaimResult(name, f"no finished run has {exc}", INCONCLUSIVE)
+            threshold = threshold_text(kwargs["op"], kwargs["threshold"]) if {"op", "threshold"} <= set(kwargs) else ""
+            result = ClaimResult(name, f"no finished run has {exc}", INCONCLUSIVE, threshold)
         measured = json_safe(result.measured)
         claims.append(
             {
@@ -229,10 +230,10 @@ def run_commits(results: dict[str, dict[str, Any] | None]) -> dict[str, list[str
     return commits
 
 
-def deviations_as_run(study_dir: Path, spec: StudySpec, results: dict[str, dict[str, Any] | None]) -> list[Deviation]:
-    """The register of the study's tagged config values, as its finished runs' configs used them."""
+def deviations_as_run(study_dir: Path, spec: StudySpec, plan: dict[str, Any], results: dict) -> list[Deviation]:
+    """The register of the tagged config values of the study's profile that ran, as its finished runs used them."""
     configs = [read_yaml(study_dir / "runs" / name / CONFIG) for name, result in results.items() if result]
-    return as_run(study_deviations(spec), configs)
+    return as_run(study_deviations(spec.resolved(plan["profile"])), configs)
 
 
 def study_outcome(study_dir: Path) -> StudyOutcome:
@@ -240,7 +241,7 @@ def study_outcome(study_dir: Path) -> StudyOutcome:
     plan, spec, results, summary = study_records(study_dir)
     return StudyOutcome(
         spec, summary, check_claims(spec, summary), measure_values(spec, summary), plan["profile"],
-        deviations_as_run(study_dir, spec, results), run_commits(results),
+        deviations_as_run(study_dir, spec, plan, results), run_commits(results),
     )  # fmt: skip
 
 
@@ -274,7 +275,7 @@ def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
                     import_target(figure.plot.target)(records, path, **figure.plot.kwargs())
                 except KeyError as exc:  # a column no finished run wrote: say so in the figure's place
                     placeholder_figure(path, f"not drawn: no finished run has {exc}")
-    deviations = deviations_as_run(study_dir, spec, results)
+    deviations = deviations_as_run(study_dir, spec, plan, results)
     outcome = StudyOutcome(spec, summary, claims, values, profile, deviations, run_commits(results))
     write_atomic(out_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome

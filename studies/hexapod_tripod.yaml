@@ -46,3 +46,4 @@ tables:
     value: distance_m
     trained: train_roughness_h
     evaluated: eval_roughness_h
+    title: "The scripted tripod gait's distance (m) per terrain roughness (× H), mean over terrain seeds"

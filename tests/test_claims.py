@@ -373,3 +373,14 @@ def test_a_group_with_no_finished_run_leaves_the_claim_inconclusive():
     frame = runs([{"phi": 20, "x": v} for v in (0.97, 0.98, 0.99)] + [{"phi": 30, "x": None, "status": "missing"}])
     result = claims.mean_over_seeds(frame, "x", ">=", 0.95, by=["phi"])
     assert result.measured["phi=20"]["verdict"] == HOLDS and result.verdict == INCONCLUSIVE
+
+
+def test_a_claim_no_run_can_decide_still_shows_its_threshold():
+    """A claim whose metric no finished run wrote showed an empty threshold beside 'no finished run has ...'."""
+    from bioswim.study import check_claims
+    from bioswim.sweep.study_spec import list_studies, load_study
+
+    spec = load_study(list_studies()["fish_drqv2"])
+    summary = pd.DataFrame({"run": ["a"], "status": ["failed"], "seed": [0]})
+    speed = next(c for c in check_claims(spec, summary) if c["id"] == "speed_ratio")
+    assert speed["verdict"] == INCONCLUSIVE and speed["threshold"] == "≥ 0.9"

@@ -35,6 +35,8 @@ def test_csv_tables_hold_every_claim_with_its_verdict_and_the_study_s_own_table(
     assert list(claims["claim"]) == [c["id"] for c in recorded]
     assert list(claims["verdict"]) == [c["verdict"] for c in recorded]
     assert claims.loc[0, "paper value"] == "±0.02 m"  # the paper's number beside the verdict
+    assert list(claims["the paper"]) == [c["paper"] or "— (bioswim's own check)" for c in recorded]  # its words
+    assert list(claims["text"]) == [c["text"] for c in recorded]
     measured = pd.read_csv(study / "tables" / "table_1_depth_control_measured.csv")
     summary = pd.read_csv(study / "summary.csv")
     assert measured["hold_error_m"].tolist() == summary["hold_error_m"].tolist()  # full precision
@@ -113,3 +115,22 @@ def test_a_folder_or_file_in_the_way_of_the_tables_is_kept_with_one_line(study, 
     assert main(["export", str(study), "--tables", "csv", "--force"]) == 2  # --force replaces tables, not these
     assert capsys.readouterr().err.count("\n") == 2
     assert in_the_way.is_file() if blocking == "tables" else (in_the_way / "inside").is_dir()
+
+
+def test_a_table_keyed_by_its_rows_shows_the_key_as_its_first_column():
+    """hexapod_tripod's cross table lost its roughness column in report.md and the exports (index hidden)."""
+    from bioswim.report import markdown_table, study_tables
+    from bioswim.sweep.study_spec import StudySpec
+
+    table_spec = {"_target_": "bioswim.analysis.tables.cross_table", "value": "d", "trained": "tr", "evaluated": "ev"}
+    spec = StudySpec.model_validate(
+        {"name": "t", "paper": "p.txt", "figure": "Table 1", "description": "a cross table", "robot": "hexapod",
+         "task": "terrain_walk", "algo": "tripod_gait", "tables": [table_spec]}
+    )  # fmt: skip
+    summary = pd.DataFrame({"run": ["a", "a", "b", "b"], "status": "ok", "tr": [0.0, 0.0, 1.0, 1.0],
+                            "ev": [0.0, 1.0, 0.0, 1.0], "d": [3.6, 1.9, 3.4, 2.0]})  # fmt: skip
+    ((title, table),) = study_tables(spec, summary)
+    assert title == "mean d: a row per ev, a column per tr"
+    assert list(table.columns) == ["ev", 0.0, 1.0]
+    assert markdown_table(table).splitlines()[0] == "| ev | 0.0 | 1.0 |"
+    assert markdown_table(table).splitlines()[2] == "| 0 | 3.6 | 3.4 |"

@@ -107,3 +107,12 @@ def test_the_register_shows_what_the_runs_used_where_a_study_set_a_tagged_key():
     assert shown["mass_kg"].tag == "chosen"  # a key the runs' configs do not hold is kept as written
     assert [d.tag for d in as_run(written, [])] == [d.tag for d in written]  # no finished run: the config's
     assert written_equals("1.0e-3", 0.001) and written_equals("60.0", 60) and not written_equals("exact", 1.0)
+
+
+def test_a_profile_s_report_lists_the_departures_of_the_entries_that_profile_ran(tmp_path):
+    """fish_drqv2's cpu profile runs algo=drqv2_cpu; its report listed the full profile's drqv2 entry instead."""
+    from bioswim.study import deviations_as_run
+
+    spec = load_study(list_studies()["fish_drqv2"])
+    listed = {d.config for d in deviations_as_run(tmp_path, spec, {"profile": "cpu"}, {})}
+    assert "algo/drqv2_cpu.yaml" in listed and "algo/drqv2.yaml" not in listed

@@ -108,10 +108,12 @@ def pivot_means(
     return table
 
 
-def cross_table(summary: pd.DataFrame, value: str, trained: str, evaluated: str) -> pd.DataFrame:
+def cross_table(summary: pd.DataFrame, value: str, trained: str, evaluated: str, title: str = "") -> pd.DataFrame:
     """Mean of `value` per (evaluated, trained) pair of the finished rows: rows evaluated on, columns trained on."""
     rows = ok_runs(summary)
-    return rows.groupby([evaluated, trained])[value].mean().unstack(trained).sort_index().sort_index(axis=1)
+    table = rows.groupby([evaluated, trained])[value].mean().unstack(trained).sort_index().sort_index(axis=1)
+    table.attrs["title"] = title or f"mean {value}: a row per {evaluated}, a column per {trained}"
+    return table
 
 
 def cross_table_with_paper(

@@ -9,7 +9,7 @@ from typing import Any
 from bioswim.errors import ConfigError
 from bioswim.papers import title
 from bioswim.provenance import now
-from bioswim.report import claims_table, deviations_section, tally
+from bioswim.report import cell, claims_table, tally
 from bioswim.sweep.study_spec import SMOKE, SMOKE_CAVEAT, StudySpec
 
 REPRODUCTION = "REPRODUCTION.md"
@@ -86,8 +86,9 @@ def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Pa
         title_of(profile),
         "",
         f"Profile `{profile}`, written {now()}. Each verdict is computed from its study's own records over its",
-        "runs (95% intervals: a bootstrap from 5 runs, a t-interval below); a claim that fails is a result (see",
-        "the study's report.md for what was measured and why). bioswim's own checks are counted apart.",
+        "runs (the mean, the IQM from 10 runs; 95% intervals: a bootstrap from 5 runs, a t-interval below); a",
+        "claim that fails is a result (see the study's report.md for what was measured and why). bioswim's own",
+        "checks are counted apart.",
         "",
         "| paper | title | studies | the paper's claims | bioswim's checks |",
         "|---|---|---|---|---|",
@@ -102,10 +103,24 @@ def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Pa
         rows = [r for r in results if r["spec"].paper == paper]
         for result in rows:
             lines += study_section(result, outputs, profile)
-        deviations = {(d.config, d.key): d for r in rows for d in r["deviations"]}
         lines += ["", f"### Where the models of `{paper}` depart from the paper", ""]
-        lines += deviations_section(list(deviations.values()))[2:]
+        lines += paper_deviations(rows)
     return "\n".join(lines) + "\n"
+
+
+def paper_deviations(rows: list[dict[str, Any]]) -> list[str]:
+    """The tagged values a paper's studies ran: a row per value, with the studies that ran it (values differ)."""
+    studies: dict[tuple[str, str, str, str], tuple[Any, list[str]]] = {}
+    for result in rows:
+        for d in result["deviations"]:
+            studies.setdefault((d.config, d.key, d.value, d.tag), (d, []))[1].append(result["spec"].name)
+    if not studies:
+        return ["No config value of these studies is tagged as changed, fitted or chosen."]
+    lines = ["| config | key | value | tag | studies | reason |", "|---|---|---|---|---|---|"]
+    for d, names in studies.values():
+        ran = ", ".join(names)
+        lines.append(f"| `{d.config}` | `{d.key}` | {cell(d.value)} | {d.tag} | {ran} | {cell(d.reason)} |")
+    return lines
 
 
 def own_profile(result: dict[str, Any], profile: str) -> str:

@@ -143,3 +143,20 @@ def test_reproduce_dry_run_says_what_each_study_would_run_and_writes_nothing(tmp
         f"hexapod_path, profile smoke: 10 runs into {tmp_path / 'hexapod_path-smoke'}: 0 finished (skipped), 10 to run",
     ]
     assert {path: path.stat().st_mtime_ns for path in tmp_path.rglob("*")} == before  # nothing written
+
+
+def test_a_paper_s_departures_keep_each_value_its_studies_ran():
+    """REPRODUCTION.md kept one study's value per key: 001's episode_s read 6.4 s, which no fish study but one ran."""
+    from types import SimpleNamespace
+
+    from bioswim.deviations import Deviation
+    from bioswim.reproduction import paper_deviations
+
+    def ran(study: str, seconds: str) -> dict:
+        return {"spec": SimpleNamespace(name=study), "deviations": [Deviation("task/swim_speed.yaml", "episode_s",
+                seconds, "set for this study", "the config's 40.0 (chosen)")]}  # fmt: skip
+
+    lines = paper_deviations([ran("fish_speed", "40.0"), ran("fish_ppo", "8.0"), ran("fish_ppo_discrete", "8.0")])
+    assert lines[2].startswith("| `task/swim_speed.yaml` | `episode_s` | 40.0 | set for this study | fish_speed |")
+    assert "| 8.0 | set for this study | fish_ppo, fish_ppo_discrete |" in lines[3]
+    assert len(lines) == 4

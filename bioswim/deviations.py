@@ -70,16 +70,6 @@ def tag_of(note: str) -> tuple[str, str] | None:
     return match[1], note
 
 
-def file_deviations(path: Path, config: str) -> list[Deviation]:
-    """The tagged values of one config entry file."""
-    deviations = []
-    for key, value, note in entry_values(path):
-        tagged = tag_of(note)
-        if tagged:
-            deviations.append(Deviation(config, key, value, *tagged))
-    return deviations
-
-
 def entry_files(group: str, name: str, conf_dir: Path = CONF_DIR) -> list[Path]:
     """An entry's file and the files of the entries it builds on (its `defaults:` list), base first."""
     path = conf_dir / group / f"{name}.yaml"
@@ -90,17 +80,25 @@ def entry_files(group: str, name: str, conf_dir: Path = CONF_DIR) -> list[Path]:
     return [*(f for base in bases for f in entry_files(group, base, conf_dir)), path]
 
 
+def chain_deviations(group: str, name: str, conf_dir: Path = CONF_DIR) -> list[Deviation]:
+    """The tagged values of an entry and its bases: a key a later file of the chain writes is that file's."""
+    found: dict[str, Deviation | None] = {}
+    for path in entry_files(group, name, conf_dir):
+        for key, value, note in entry_values(path):
+            tagged = tag_of(note)
+            found[key] = Deviation(f"{group}/{path.name}", key, value, *tagged) if tagged else None
+    return [deviation for deviation in found.values() if deviation is not None]
+
+
 def study_deviations(spec, conf_dir: Path = CONF_DIR) -> list[Deviation]:
     """Every tagged value of the robot, task and algo entries a study uses (its own and those it sweeps)."""
     seen, deviations = set(), []
     for group in GROUPS:
         names = [getattr(spec, group), *(str(v) for v in spec.sweep.get(group, []))]
-        for name in names:
-            for path in entry_files(group, name, conf_dir):
-                config = f"{group}/{path.name}"
-                if config not in seen:
-                    deviations += file_deviations(path, config)
-                    seen.add(config)
+        for deviation in (d for name in names for d in chain_deviations(group, name, conf_dir)):
+            if (deviation.config, deviation.key) not in seen:
+                deviations.append(deviation)
+                seen.add((deviation.config, deviation.key))
     return sorted(deviations, key=lambda d: (TAGS.index(d.tag), d.config, d.key))
 
 

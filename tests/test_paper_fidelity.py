@@ -116,3 +116,10 @@ def test_a_profile_s_report_lists_the_departures_of_the_entries_that_profile_ran
     spec = load_study(list_studies()["fish_drqv2"])
     listed = {d.config for d in deviations_as_run(tmp_path, spec, {"profile": "cpu"}, {})}
     assert "algo/drqv2_cpu.yaml" in listed and "algo/drqv2.yaml" not in listed
+
+
+def test_a_value_an_entry_sets_over_its_base_is_listed_once_from_the_entry():
+    """hexapod_water_pool sets the current over its base's: the base's copy was listed too, as set for the study."""
+    listed = [(d.config, d.value, d.tag) for d in study_deviations(load_study(list_studies()["hexapod_path"]))
+              if d.key == "current_speed_m_s"]  # fmt: skip
+    assert listed == [("robot/hexapod_water_pool.yaml", "0.01", "chosen")]

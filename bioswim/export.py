@@ -67,12 +67,13 @@ def values_frame(values: list[dict]) -> pd.DataFrame:
 def export_frames(outcome: StudyOutcome) -> dict[str, tuple[str, pd.DataFrame]]:
     """The study's tables by file name: (title, table), the claims first, then the values, then the study's own."""
     spec = outcome.spec
-    tables = {"claims": (f"{spec.name}: claims ({spec.figure})", claims_frame(outcome.claims))}
+    name = spec.name if outcome.profile == "full" else f"{spec.name} (profile {outcome.profile})"  # not paper scale
+    tables = {"claims": (f"{name}: claims ({spec.figure})", claims_frame(outcome.claims))}
     if outcome.values:
-        tables["values"] = (f"{spec.name}: values the paper reports", values_frame(outcome.values))
+        tables["values"] = (f"{name}: values the paper reports", values_frame(outcome.values))
     for number, (title, table) in enumerate(study_tables(spec, outcome.summary), start=1):
         if isinstance(table, pd.DataFrame):  # a table no finished run could fill is left out (report.md says why)
-            tables[f"table_{number}_{slug(title)}"] = (f"{spec.name}: {title}", table)
+            tables[f"table_{number}_{slug(title)}"] = (f"{name}: {title}", table)
     return tables
 
 

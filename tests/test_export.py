@@ -134,3 +134,12 @@ def test_a_table_keyed_by_its_rows_shows_the_key_as_its_first_column():
     assert list(table.columns) == ["ev", 0.0, 1.0]
     assert markdown_table(table).splitlines()[0] == "| ev | 0.0 | 1.0 |"
     assert markdown_table(table).splitlines()[2] == "| 0 | 3.6 | 3.4 |"
+
+
+def test_a_profile_other_than_full_is_named_in_every_exported_caption(tmp_path):
+    """A smoke or cpu profile's tables read as a paper-scale reproduction once pasted into a paper."""
+    folder = tmp_path / "smoke"
+    assert main(["run", "study=hexapod_depth", "profile=smoke", f"hydra.sweep.dir={folder}"]) == 0
+    assert main(["export", str(folder), "--tables", "latex"]) == 0
+    captions = [path.read_text() for path in (folder / "tables").glob("*.tex")]
+    assert captions and all(r"\caption{hexapod\_depth (profile smoke): " in text for text in captions)

@@ -101,7 +101,7 @@ def claim_cells(claim: dict[str, Any]) -> dict[str, str]:
     return {
         "paper value": format_measured(claim["paper_value"]),
         "threshold": claim["threshold"] + tolerance_text(claim),
-        "measured": format_measured(claim["measured"]),
+        "measured": (f"{claim['statistic']}: " if claim.get("statistic") else "") + format_measured(claim["measured"]),
         "runs": f"{claim['n_runs_used']} of {claim['n_runs_planned']}",
     }
 
@@ -165,7 +165,8 @@ def format_measured(measured: Any) -> str:
         else:
             interval = f" [{low:.4g}, {high:.4g}] (n={measured['n']}, {measured['method']})"
         verdict = f", {measured['verdict']}" if "verdict" in measured else ""
-        return f"{measured['estimate']:.4g}{interval}{verdict}"
+        statistic = "" if measured.get("statistic", "mean") == "mean" else f"{measured['statistic']} "  # IQM, ...
+        return f"{statistic}{measured['estimate']:.4g}{interval}{verdict}"
     if isinstance(measured, dict):
         return "; ".join(f"{k}: {format_measured(v)}" for k, v in measured.items())
     if isinstance(measured, list):

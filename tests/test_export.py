@@ -143,3 +143,15 @@ def test_a_profile_other_than_full_is_named_in_every_exported_caption(tmp_path):
     assert main(["export", str(folder), "--tables", "latex"]) == 0
     captions = [path.read_text() for path in (folder / "tables").glob("*.tex")]
     assert captions and all(r"\caption{hexapod\_depth (profile smoke): " in text for text in captions)
+
+
+def test_a_claim_s_measured_cell_names_its_statistic():
+    """ubot_pgpe's 4.701 read as a speed (it is |speed − 21| mm/s), and an IQM read as a mean."""
+    from bioswim.report import claim_cells
+
+    interval = {"estimate": 4.7, "interval": [1.0, 8.0], "n": 10, "method": "bootstrap", "statistic": "IQM"}
+    claim = {"paper_value": 21.0, "threshold": "≤ 5.25", "statistic": "|final_speed_mm_s − 21| over runs",
+             "n_runs_used": 10, "n_runs_planned": 10, "measured": {**interval, "verdict": "holds"}}  # fmt: skip
+    assert (
+        claim_cells(claim)["measured"] == "|final_speed_mm_s − 21| over runs: IQM 4.7 [1, 8] (n=10, bootstrap), holds"
+    )

@@ -137,7 +137,7 @@ def mean_over_seeds(
     """The metric's mean over runs (IQM from 10), per group of `by`, compared with a threshold."""
     intervals, used = run_means(summary, metric, by, where, lambda values: values)
     expected = f"mean {metric} over runs{selection_text(where)}"
-    return judged(expected, f"mean of {metric} over runs", op, threshold, intervals, deterministic, used)
+    return judged(expected, f"{metric} over runs", op, threshold, intervals, deterministic, used)
 
 
 def near_over_seeds(
@@ -155,7 +155,7 @@ def near_over_seeds(
     """
     intervals, used = run_means(summary, metric, by, where, lambda values: (values - target).abs())
     expected = f"mean |{metric} − {target:g}| over runs{selection_text(where)}"
-    return judged(expected, f"mean of |{metric} − {target:g}|", "<=", tolerance, intervals, deterministic, used)
+    return judged(expected, f"|{metric} − {target:g}| over runs", "<=", tolerance, intervals, deterministic, used)
 
 
 def passes(values: pd.Series, op: str, threshold) -> pd.Series:

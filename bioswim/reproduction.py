@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -59,9 +60,19 @@ def read_request(words: list[str]) -> ReproductionRequest:
     return read
 
 
+def figure_numbers(text: str) -> list[str]:
+    """The paper's figure numbers a text names, panels dropped: 'Fig. 5, 6b' and '(Fig. 10b, 11)' → 5, 6; 10, 11."""
+    groups = re.findall(r"Figs?\.\s*(\d+[a-z]?(?:\s*(?:,|and|-|–)\s*\d+[a-z]?)*)", text)
+    return [number for group in groups for number in re.findall(r"\d+", group)]
+
+
 def figure_for(spec: StudySpec, paper_figure: str) -> str | None:
     """The study's figure file that reproduces a paper figure (its caption names it), else its first figure."""
-    for figure in spec.figures:
+    for number in figure_numbers(paper_figure):
+        for figure in spec.figures:
+            if number in figure_numbers(figure.caption):
+                return figure.file
+    for figure in spec.figures:  # a table, or a figure named otherwise: its words in the caption
         if paper_figure and paper_figure.split("-")[0] in figure.caption:
             return figure.file
     return spec.figures[0].file if spec.figures else None

@@ -160,3 +160,14 @@ def test_a_paper_s_departures_keep_each_value_its_studies_ran():
     assert lines[2].startswith("| `task/swim_speed.yaml` | `episode_s` | 40.0 | set for this study | fish_speed |")
     assert "| 8.0 | set for this study | fish_ppo, fish_ppo_discrete |" in lines[3]
     assert len(lines) == 4
+
+
+def test_a_claim_links_the_figure_whose_caption_names_its_paper_figure():
+    """fish_ppo_discrete's Fig. 11 claim linked the learning curve: 'Fig. 11' is not a substring of '(Fig. 10b, 11)'."""
+    from bioswim.reproduction import figure_for, figure_numbers
+
+    assert figure_numbers("Fig. 5, 6b") == ["5", "6"] and figure_numbers("the episode (Fig. 10b, 11)") == ["10", "11"]
+    assert figure_numbers("Table 1") == []
+    spec = load_study(list_studies()["fish_ppo_discrete"])
+    assert figure_for(spec, "Fig. 11") == "best_episode.png"
+    assert figure_for(load_study(list_studies()["hexapod_terrain"]), "Table 1") == "cross_eval.png"  # its first

@@ -48,4 +48,4 @@ figures:
 tables:
   - _target_: bioswim.analysis.tables.summary_columns
     title: Errors at the paper's points, measured and the paper's
-    columns: [point, x_m, y_m, tracking_error_m, paper_tracking_error_m, heading_error_deg, paper_heading_error_deg]
+    columns: [seed, point, x_m, y_m, tracking_error_m, paper_tracking_error_m, heading_error_deg, paper_heading_error_deg]

@@ -384,3 +384,12 @@ def test_a_claim_no_run_can_decide_still_shows_its_threshold():
     summary = pd.DataFrame({"run": ["a"], "status": ["failed"], "seed": [0]})
     speed = next(c for c in check_claims(spec, summary) if c["id"] == "speed_ratio")
     assert speed["verdict"] == INCONCLUSIVE and speed["threshold"] == "≥ 0.9"
+
+
+def test_a_spread_target_not_listed_among_the_parameters_is_compared_with_them_all():
+    """The target left out of `parameters` was a ValueError traceback at aggregation, after the runs."""
+    rows = spread_rows([5.0, 5.1, 4.9, 5.05, 4.95], [50.0, 90.0, 20.0, 70.0, 35.0])
+    listed = claims.smallest_relative_spread(rows, ["tau", "w"], "tau", ["tail"])
+    unlisted = claims.smallest_relative_spread(rows, ["w"], "tau", ["tail"])
+    assert unlisted.verdict == listed.verdict == HOLDS
+    assert unlisted.measured["tail=t"]["smallest"] == "tau"

@@ -314,9 +314,11 @@ def smallest_relative_spread(summary: pd.DataFrame, parameters: list[str], targe
     """Across the repeats of each group, `target` has the smallest relative spread (std/|mean|) of the parameters.
 
     Judged on the margin (the next-smallest spread minus the target's) with a bootstrap over repeats; a spread
-    needs at least 5 repeats for an interval, so fewer are inconclusive.
+    needs at least 5 repeats for an interval, so fewer are inconclusive. A target not listed among the
+    parameters is compared with them all.
     """
     runs = ok_runs(summary)
+    parameters = list(parameters) if target in parameters else [*parameters, target]
     if any(p not in runs for p in parameters):
         raise KeyError(next(p for p in parameters if p not in runs))
     measured, verdicts, index = {}, [], parameters.index(target)

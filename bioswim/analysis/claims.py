@@ -165,6 +165,11 @@ def passes(values: pd.Series, op: str, threshold) -> pd.Series:
     return {">=": values.ge, ">": values.gt, "<=": values.le, "<": values.lt}[op](threshold)
 
 
+def decided(finished: int, planned: int, deterministic: bool) -> bool:
+    """Whether finished runs can show a claim over every run: all those planned, two or more unless deterministic."""
+    return finished == planned > (0 if deterministic else 1)
+
+
 def every_run(
     summary: pd.DataFrame,
     metrics: list[str],
@@ -191,8 +196,7 @@ def every_run(
             values = pd.to_numeric(runs[metric], errors="coerce")
             passing = passes(values, op, threshold)
             failing = runs_in(runs[~passing.to_numpy()])
-            decides = runs_in(runs) == planned > (0 if deterministic else 1)
-            verdict = FAILS if failing else HOLDS if decides else INCONCLUSIVE
+            verdict = FAILS if failing else HOLDS if decided(runs_in(runs), planned, deterministic) else INCONCLUSIVE
             entry = {"min": float(values.min()), "max": float(values.max())} if len(values) else {}
             entry.update({"runs passing": f"{runs_in(runs) - failing} of {planned}", "verdict": verdict})
             measured[f"{metric} ({label})" if by else metric] = entry
@@ -223,8 +227,7 @@ def all_true(
         flags = row_flags.groupby(runs["run"]).all() if "run" in runs else row_flags  # a run's every row
         true = int(flags.sum())
         used += len(flags)
-        decides = len(flags) == planned > (0 if deterministic else 1)
-        verdict = FAILS if true < len(flags) else HOLDS if decides else INCONCLUSIVE
+        verdict = FAILS if true < len(flags) else HOLDS if decided(len(flags), planned, deterministic) else INCONCLUSIVE
         measured[label] = {"true": f"{true} of {planned}", "verdict": verdict}
         verdicts.append(verdict)
     expected = f"{metric} in every run{selection_text(where)}"

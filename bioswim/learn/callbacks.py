@@ -99,6 +99,10 @@ class TrainingRecord(BaseCallback):
         self.steps.update({name: [] for name in readouts})
         self.episodes: dict[str, list[float]] = {"episode": [], "episode_return": [], "length": []}
         self._episode, self._return, self._length = 1, 0.0, 0
+        self._normalizer = None  # the learner's VecNormalize, if any: it sees scaled rewards, the record the task's
+
+    def _init_callback(self) -> None:
+        self._normalizer = self.model.get_vec_normalize_env()
 
     def state(self) -> dict[str, Any]:
         """What a resumed run needs of this record: its steps, its episodes and the episode under way."""
@@ -111,8 +115,7 @@ class TrainingRecord(BaseCallback):
 
     def _on_step(self) -> bool:
         info = self.locals["infos"][0]
-        normalizer = self.model.get_vec_normalize_env()  # the learner sees scaled rewards; the record keeps the task's
-        rewards = self.locals["rewards"] if normalizer is None else normalizer.get_original_reward()
+        rewards = self.locals["rewards"] if self._normalizer is None else self._normalizer.get_original_reward()
         reward = float(rewards[0])
         self.steps["env_step"].append(self.num_timesteps)
         self.steps["episode"].append(self._episode)

@@ -140,7 +140,7 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
 
     _check_run_folders(hydra_lines)
     sweep_dir = _sweep_dir(hydra_lines, spec.name, profile)
-    _check_study_folder(sweep_dir, spec.name)
+    recorded = _check_study_folder(sweep_dir, spec.name)
     hydra_lines["hydra.sweep.dir"] = f"hydra.sweep.dir={hydra_value(str(sweep_dir))}"
     hydra_lines["hydra.job.config.override_dirname.exclude_keys"] = (
         f"hydra.job.config.override_dirname.exclude_keys=[{','.join(map(hydra_value, fixed_keys))}]"
@@ -151,7 +151,8 @@ def plan_sweep(args: list[str], config_dirs: list[Path], validate: bool = True, 
     plan.run_names = [
         get_overrides_dirname(parse_all(job), exclude_keys=fixed_keys, item_sep=",", kv_sep="=") for job in plan.jobs
     ]
-    _check_runs_kept(sweep_dir, plan.run_names)
+    if recorded is not None:
+        _check_runs_kept(sweep_dir, recorded, plan.run_names)
     long_name = next((name for name in plan.run_names if len(name.encode()) > NAME_MAX), None)
     if long_name is not None:
         raise ConfigError(
@@ -259,17 +260,20 @@ def _sweep_dir(hydra_lines: dict[str, str], study: str, profile: str) -> Path:
 BEFORE_PLAN = (LOCK, STUDY_COPY)  # what a sweep stopped before its sweep.json leaves in its folder
 
 
-def _check_study_folder(path: Path, study: str) -> None:
-    """Refuse a folder that holds another study's records, or files that are not a study's: nothing is replaced."""
+def _check_study_folder(path: Path, study: str) -> dict | None:
+    """Refuse a folder that holds another study's records, or files that are not a study's: nothing is replaced.
+
+    Returns the plan the folder records (its sweep.json), or None for a new or empty folder.
+    """
     if not path.is_dir():
-        return
+        return None
     if (path / PLAN).is_file():
-        owner = read_plan(path)["study"]
-        if owner != study:
+        recorded = read_plan(path)
+        if recorded["study"] != study:
             raise ConfigError(
-                f"hydra.sweep.dir={path} is the study folder of {owner}: give {study} a folder of its own"
+                f"hydra.sweep.dir={path} is the study folder of {recorded['study']}: give {study} a folder of its own"
             )
-        return
+        return recorded
     try:
         others = sorted(entry.name for entry in path.iterdir() if entry.name not in BEFORE_PLAN)
     except OSError as error:
@@ -281,14 +285,13 @@ def _check_study_folder(path: Path, study: str) -> None:
             f"hydra.sweep.dir={path} holds files but is not a study folder (no {PLAN}; it holds {others[0]!r}"
             f"{f' and {len(others) - 1} more' if len(others) > 1 else ''}): give a new or empty folder"
         )
+    return None
 
 
-def _check_runs_kept(path: Path, run_names: list[str]) -> None:
+def _check_runs_kept(path: Path, recorded: dict, run_names: list[str]) -> None:
     """Refuse a sweep that leaves out runs the folder's plan holds: its report would silently drop them."""
-    if not (path / PLAN).is_file():
-        return
-    recorded = read_plan(path)
-    dropped = [name for name in recorded["runs"] if name not in set(run_names)]
+    planned = set(run_names)
+    dropped = [name for name in recorded["runs"] if name not in planned]
     if dropped:
         raise ConfigError(
             f"hydra.sweep.dir={path} holds {len(dropped)} run(s) of its earlier command that this one leaves out "

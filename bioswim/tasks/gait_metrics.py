@@ -13,9 +13,14 @@ def bang_bang_fraction(normalized_commands: np.ndarray, tolerance: float = 0.05)
     return float(np.mean(np.abs(commands) >= 1.0 - tolerance))
 
 
+def window_start(times_s: np.ndarray, start_s: float) -> int:
+    """The index of the first sample at or after start_s: where a measurement window begins."""
+    return int(np.searchsorted(times_s, start_s))
+
+
 def mean_speed(positions_m: np.ndarray, times_s: np.ndarray, start_s: float) -> float:
     """Mean speed over [start_s, end] as distance over time (m/s), exact for any sampling."""
-    start = int(np.searchsorted(times_s, start_s))
+    start = window_start(times_s, start_s)
     if start >= len(times_s) - 1:
         raise ValueError(f"the measurement window starting at {start_s} s is empty")
     return float((positions_m[-1] - positions_m[start]) / (times_s[-1] - times_s[start]))

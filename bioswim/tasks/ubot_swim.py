@@ -18,7 +18,13 @@ from bioswim.errors import ConfigError
 from bioswim.quantities import Duration, Speed
 from bioswim.robots.divergence import Diverged
 from bioswim.tasks.control_steps import command_times, control_times, substeps
-from bioswim.tasks.gait_metrics import dominant_frequency, fundamental, is_backward_travelling_wave, mean_speed
+from bioswim.tasks.gait_metrics import (
+    dominant_frequency,
+    fundamental,
+    is_backward_travelling_wave,
+    mean_speed,
+    window_start,
+)
 
 
 class UBotSwim(gym.Env):
@@ -42,7 +48,7 @@ class UBotSwim(gym.Env):
         self.measure_s = measure_s
         self.transient_s = episode_s - measure_s
         # the last step before the measurement window, as episode_metrics' mean_speed finds its start
-        self._window_start = int(np.searchsorted(self.control_times(), self.transient_s))
+        self._window_start = window_start(self.control_times(), self.transient_s)
         self.speed_bound_m_s = speed_bound_m_s
         joints = robot.actuator_count
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(joints,), dtype=np.float32)

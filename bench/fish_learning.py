@@ -148,7 +148,7 @@ class SeparateCriticsPolicy(SACPolicy):
         self.critic_target.set_training_mode(mode)
 
 
-def droq_updates(env, updates: int = 400) -> None:
+def droq_updates(env, updates: int = 200, rounds: int = 5) -> None:
     """DroQ's updates per second against the separate critics and SB3's SAC.train, on the same filled buffer.
 
     Then with DroQ's reference schedule (the actor and α once every 20 critic updates, `policy_delay=20`): not
@@ -170,12 +170,18 @@ def droq_updates(env, updates: int = 400) -> None:
         return rate(lambda: model.train(updates, 256), updates)
 
     timed = [lambda model=model: update_rate(model) for model in models.values()]
-    before, now = in_abba_order(*timed[:2])
-    before_again, delayed = in_abba_order(timed[0], timed[2])
+    before, now = in_abba_order(*timed[:2], rounds)
+    before_again, delayed = in_abba_order(timed[0], timed[2], rounds)
     for name, rates in zip(models, (before + before_again, now, delayed), strict=True):
         print(f"DroQ, {name}: {np.mean(rates):6.1f} updates/s ({len(rates)} runs)")
-    print(f"  ratio {sum(now) / sum(before):.2f} (target ≥ 2, the same update); "
+    print(f"  ratio {sum(now) / sum(before):.2f} (target ≥ 2, the same update; {round_ratios(before, now)}); "
           f"with policy_delay=20 {sum(delayed) / sum(before_again):.2f}")  # fmt: skip
+
+
+def round_ratios(first: list[float], second: list[float]) -> str:
+    """The range of the ratio second / first over the A B B A rounds of `in_abba_order`, as text."""
+    ratios = [sum(second[i : i + 2]) / sum(first[i : i + 2]) for i in range(0, len(first), 2)]
+    return f"{min(ratios):.2f} to {max(ratios):.2f} over {len(ratios)} rounds"
 
 
 if __name__ == "__main__":

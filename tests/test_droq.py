@@ -13,7 +13,8 @@ from torch import nn
 import bioswim  # noqa: F401
 from bioswim.entries import entry, make_algo, make_task, resolved
 from bioswim.evaluate.episodes import run_episode
-from bioswim.learn.critic_ensemble import CriticEnsemble, dropout_mask
+from bioswim.learn import critic_ensemble
+from bioswim.learn.critic_ensemble import CriticEnsemble, keep_mask
 from bioswim.learn.droq import DroQ
 from bioswim.tasks.swim_speed import SwimSpeed
 
@@ -77,14 +78,41 @@ def test_each_critic_is_initialized_as_torch_initializes_a_linear_layer():
 
 def test_dropout_masks_drop_the_rate_independently_in_each_critic():
     drop_levels = round(0.05 * 2**16)
-    keep = dropout_mask(torch.Size((2, 512, 256)), drop_levels)
-    dropped = 1 - keep.float().mean().item()
+    keep = keep_mask(torch.Size((2, 512, 256)), drop_levels)
+    assert set(keep.unique().tolist()) == {0.0, 1.0}
+    dropped = 1 - keep.mean().item()
     n = keep.numel()
     assert abs(dropped - drop_levels / 2**16) < 5 * np.sqrt(0.05 * 0.95 / n)
-    both = (~keep[0] & ~keep[1]).float().mean().item()
+    both = ((1 - keep[0]) * (1 - keep[1])).mean().item()
     assert abs(both - 0.05**2) < 5 * np.sqrt(0.05**2 / keep[0].numel())  # independent between the critics
-    assert not torch.equal(keep, dropout_mask(torch.Size((2, 512, 256)), drop_levels))
+    assert not torch.equal(keep, keep_mask(torch.Size((2, 512, 256)), drop_levels))
     assert CriticEnsemble(2, (5, 8), dropout_rate=0.05, layer_norm=True).dropout_rate == drop_levels / 2**16
+
+
+@pytest.mark.parametrize("layer_norm", [True, False])
+def test_with_dropout_the_stacked_critics_compute_what_separate_ones_do_under_the_same_masks(monkeypatch, layer_norm):
+    """Inverted dropout (zero the dropped, scale the kept by 1 / (1 - rate)), then layer norm, in each critic."""
+    sizes, rate = (5, 32, 16), 0.25
+    networks = separate_critics(sizes, layer_norm=layer_norm)
+    ensemble = CriticEnsemble(2, sizes, dropout_rate=rate, layer_norm=layer_norm)
+    ensemble.load_state_dict(ensemble.stacked_state(state_of(networks)))
+    generator = torch.Generator().manual_seed(3)
+    masks = [(torch.rand(2, 64, width, generator=generator) >= rate).float() for width in sizes[1:]]
+    drawn = iter(masks)
+    monkeypatch.setattr(critic_ensemble, "keep_mask", lambda shape, levels: next(drawn))
+    inputs = torch.randn(64, sizes[0], generator=generator)
+    stacked = ensemble.train()(inputs)
+    separate = []
+    for index, net in enumerate(networks):
+        hidden, layer = inputs, 0
+        for module in net:
+            if isinstance(module, nn.Dropout):  # the same mask, as torch's dropout applies one
+                hidden = hidden * masks[layer][index] / (1 - rate)
+                layer += 1
+            else:
+                hidden = module(hidden)
+        separate.append(hidden)
+    torch.testing.assert_close(stacked, torch.stack(separate))
 
 
 def test_dropout_is_active_in_training_and_off_in_evaluation():

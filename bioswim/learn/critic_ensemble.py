@@ -1,9 +1,11 @@
 """Several critics' MLPs as one module: stacked weights, one batched matrix product per layer for all critics.
 
-Each hidden layer of each critic is Linear → Dropout → LayerNorm → activation, as DroQ puts them. The critics
-share their input, so the first layer of all critics is one matrix product; the hidden layers are one batched
-product; the one-unit output layer is a weighted sum. Dropout masks come from 16 random bits per unit (a fifth
-of the time of torch's Bernoulli draw on the CPU), so the rate is kept to the nearest multiple of 2⁻¹⁶.
+Each hidden layer of each critic is Linear → Dropout → LayerNorm → activation, as DroQ puts them. Every layer,
+the first and the one-unit output too, is one batched product over the critics, and the activations stay laid
+out critic by critic, so no layer copies a transposed tensor. Dropout masks come from 16 random bits per unit (a
+fifth of the time of torch's Bernoulli draw on the CPU), so the rate is kept to the nearest multiple of 2⁻¹⁶.
+Before a layer norm, inverted dropout's 1 / (1 - rate) is not a multiplication: LayerNorm(c·h, ε) is
+LayerNorm(h, ε / c²), so the scale goes into ε.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from torch import nn
 from torch.nn import functional
 
 BITS = 16  # random bits per dropout decision
+LAYER_NORM_EPS = 1e-5  # added to the variance in layer norm, as nn.LayerNorm's default
 
 
 def uniform_parameter(shape: Sequence[int], fan_in: int) -> nn.Parameter:
@@ -25,12 +28,12 @@ def uniform_parameter(shape: Sequence[int], fan_in: int) -> nn.Parameter:
     return nn.Parameter(torch.empty(shape).uniform_(-bound, bound))
 
 
-def dropout_mask(shape: torch.Size, drop_levels: int) -> torch.Tensor:
-    """A boolean keep-mask: each element dropped with probability drop_levels / 2¹⁶, from 16 random bits."""
+def keep_mask(shape: torch.Size, drop_levels: int) -> torch.Tensor:
+    """A float mask, 0 where an element is dropped (probability drop_levels / 2¹⁶, from 16 random bits), else 1."""
     count = math.prod(shape)
     words = torch.empty((count + 3) // 4, dtype=torch.int64).random_(-(2**63), None)  # all 64 bits random
-    bits = words.view(torch.int16)[:count].view(shape)
-    return bits >= drop_levels - 2 ** (BITS - 1)
+    bits = words.view(torch.int16)[:count].view(shape).float()  # uniform on the integers -2¹⁵ … 2¹⁵ - 1
+    return torch.ge(bits, drop_levels - 2 ** (BITS - 1), out=torch.empty(shape))  # a float out: 5× a bool's speed
 
 
 class CriticEnsemble(nn.Module):
@@ -66,20 +69,23 @@ class CriticEnsemble(nn.Module):
 
     def forward(self, inputs: torch.Tensor) -> torch.Tensor:
         """The critics' values of a batch of inputs: shape (n_critics, batch, 1)."""
-        batch = inputs.shape[0]
-        hidden = torch.addmm(self.input_bias, inputs, self.input_weight)
-        hidden = self._after_linear(hidden.view(batch, self.n_critics, -1).transpose(0, 1), 0)
+        first = self.input_weight.view(inputs.shape[1], self.n_critics, -1).transpose(0, 1)
+        shared = inputs.expand(self.n_critics, *inputs.shape)
+        hidden = self._after_linear(torch.baddbmm(self.input_bias.view(self.n_critics, 1, -1), shared, first), 0)
         for layer, (weight, bias) in enumerate(zip(self.hidden_weights, self.hidden_biases, strict=True), 1):
             hidden = self._after_linear(torch.baddbmm(bias, hidden, weight), layer)
-        return (hidden * self.output_weight).sum(dim=-1, keepdim=True) + self.output_bias
+        return torch.baddbmm(self.output_bias, hidden, self.output_weight.transpose(1, 2))
 
     def _after_linear(self, hidden: torch.Tensor, layer: int) -> torch.Tensor:
+        scale = 1.0  # inverted dropout's 1 / (1 - rate) on the kept elements
         if self.training and self.drop_levels > 0:
-            keep = dropout_mask(hidden.shape, self.drop_levels)
-            hidden = hidden * (keep * (1.0 / (1.0 - self.dropout_rate)))
-        if self.layer_norm:
-            normalized = functional.layer_norm(hidden, hidden.shape[-1:])
+            hidden = hidden * keep_mask(hidden.shape, self.drop_levels)
+            scale = 1.0 / (1.0 - self.dropout_rate)
+        if self.layer_norm:  # LayerNorm(scale·h, ε) = LayerNorm(h, ε / scale²): the scale lands in ε
+            normalized = functional.layer_norm(hidden, hidden.shape[-1:], eps=LAYER_NORM_EPS / scale**2)
             hidden = torch.addcmul(self.norm_shifts[layer], normalized, self.norm_scales[layer])
+        elif scale != 1.0:
+            hidden = hidden * scale
         return self.activation(hidden)
 
     def stacked_state(self, sequential: Mapping[str, torch.Tensor], prefix: str = "") -> dict[str, torch.Tensor]:

@@ -83,18 +83,21 @@ def tally_of(results: list[dict[str, Any]], kind: str) -> str:
     return tally([c for r in results for c in r["claims"]], kind)
 
 
-def title_of(profile: str) -> str:
-    """The document's title: a smoke profile says that it is no reproduction."""
+def title_of(profile: str, studies: list[str] | None = None) -> str:
+    """The document's title; it names the studies when only some were asked for; smoke says it is no reproduction."""
+    named = "" if studies is None else ", ".join(f"`{name}`" for name in studies)
     if profile == SMOKE:
-        return f"# Smoke run of the four papers' studies ({SMOKE_CAVEAT})"
-    return "# Reproduction of the four papers" + ("" if profile == "full" else f" (profile `{profile}`)")
+        scope = named or "the four papers' studies"
+        return f"# Smoke run of {scope} ({SMOKE_CAVEAT})"
+    scope = f"some of the four papers' studies: {named}" if named else "the four papers"
+    return f"# Reproduction of {scope}" + ("" if profile == "full" else f" (profile `{profile}`)")
 
 
-def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Path) -> str:
+def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Path, every_study: bool = True) -> str:
     """The markdown: a scoreboard of papers × verdicts, then per paper each study's claims, departures, figures."""
     papers = sorted({r["spec"].paper for r in results})
     lines = [
-        title_of(profile),
+        title_of(profile, None if every_study else [r["spec"].name for r in results]),
         "",
         f"Profile `{profile}`, written {now()}. Each verdict is computed from its study's own records over its",
         "runs (the mean, the IQM from 10 runs; 95% intervals: a bootstrap from 5 runs, a t-interval below); a",

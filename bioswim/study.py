@@ -260,13 +260,13 @@ def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
     plan, spec, results, summary = study_records(study_dir)
     out_dir = study_dir if out_dir is None else out_dir
     out_dir.mkdir(exist_ok=True)
-    write_atomic(out_dir / SUMMARY, summary.to_csv(index=False, float_format=repr_float))
+    profile = plan["profile"]  # written into each table, so that a file read apart says the budget behind it
+    write_atomic(out_dir / SUMMARY, summary.assign(profile=profile).to_csv(index=False, float_format=repr_float))
     claims = check_claims(spec, summary)
-    write_atomic(out_dir / CLAIMS, json.dumps(claims, indent=1, ensure_ascii=False) + "\n")
+    write_atomic(out_dir / CLAIMS, json_records([{"profile": profile, **claim} for claim in claims]))
     values = measure_values(spec, summary)
-    write_atomic(out_dir / VALUES, json.dumps(values, indent=1, ensure_ascii=False) + "\n")
+    write_atomic(out_dir / VALUES, json_records([{"profile": profile, **value} for value in values]))
     records = StudyRecords(study_dir, summary)
-    profile = plan["profile"]
     with figure_mark(None if profile == "full" else f"profile: {profile}"):
         for figure in spec.figures:
             path = out_dir / FIGURES / figure.file
@@ -279,6 +279,11 @@ def aggregate(study_dir: Path, out_dir: Path | None = None) -> StudyOutcome:
     outcome = StudyOutcome(spec, summary, claims, values, profile, deviations, run_commits(results))
     write_atomic(out_dir / REPORT, render_report(plan, outcome, read_provenance(study_dir)))
     return outcome
+
+
+def json_records(records: list[dict[str, Any]]) -> str:
+    """Records as the study folder's JSON files hold them: indented, Unicode kept, a final newline."""
+    return json.dumps(records, indent=1, ensure_ascii=False) + "\n"
 
 
 def repr_float(value: float) -> str:

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from bioswim.cli import main
 from bioswim.errors import ConfigError
 from bioswim.papers import papers
-from bioswim.reproduction import made_by, read_request, short_commit
+from bioswim.reproduction import made_by, read_request, short_commit, title_of
 from bioswim.sweep.study_spec import list_studies, load_study
 
 
@@ -35,6 +35,7 @@ def test_reproduce_smoke_runs_every_study_and_writes_the_reproduction(smoke_outp
         main(["reproduce", "fish_speed", "profile=smoke", "--outputs", str(smoke_outputs)]) == 0
     )  # resumes: all skipped
     assert records and {path: path.stat().st_mtime_ns for path in records} == records  # no run was run again
+    assert (smoke_outputs / "REPRODUCTION.md").read_text().startswith("# Smoke run of `fish_speed` (")
 
 
 def test_reproduce_rejects_unknown_studies_and_missing_profiles(tmp_path, capsys):
@@ -171,3 +172,12 @@ def test_a_claim_links_the_figure_whose_caption_names_its_paper_figure():
     spec = load_study(list_studies()["fish_ppo_discrete"])
     assert figure_for(spec, "Fig. 11") == "best_episode.png"
     assert figure_for(load_study(list_studies()["hexapod_terrain"]), "Table 1") == "cross_eval.png"  # its first
+
+
+def test_the_title_names_the_studies_when_only_some_were_asked_for():
+    assert title_of("full") == "# Reproduction of the four papers"
+    assert title_of("full", ["fish_ppo", "ubot_pgpe"]) == (
+        "# Reproduction of some of the four papers' studies: `fish_ppo`, `ubot_pgpe`"
+    )
+    assert title_of("cpu", ["fish_drqv2"]).endswith("`fish_drqv2` (profile `cpu`)")
+    assert title_of("smoke", ["fish_speed"]).startswith("# Smoke run of `fish_speed` (checks that the pipeline runs")

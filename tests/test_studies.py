@@ -125,7 +125,10 @@ def test_every_study_runs_at_smoke_scale(study, smoke_outputs, drawn_figures):
         assert len(summary) == sum(len(pd.read_csv(folder / "runs" / r / f"{spec.summary_rows}.csv")) for r in runs)
     assert (summary["status"] == "ok").all()
     assert {"seed", "status"} <= set(summary.columns)
+    assert (summary["profile"] == "smoke").all()  # each table says the budget behind it, read apart too
     claims = json.loads((folder / "claims.json").read_text())
+    values = json.loads((folder / "values.json").read_text())
+    assert all(record["profile"] == "smoke" for record in claims + values)
     assert [c["id"] for c in claims] == [c.id for c in spec.claims]
     assert all(set(c) >= REQUIRED_CLAIM_KEYS and c["ok"] == (c["verdict"] == "holds") for c in claims)
     assert all(c["verdict"] in ("holds", "fails", "inconclusive") for c in claims)

@@ -257,7 +257,7 @@ def reproduce_command(words: list[str], outputs: Path, config_dirs: list[Path], 
         print("\n".join(runner.reproduce_dry_run(asked, outputs)))
         return 0
     results, all_ok = runner.reproduce(asked, outputs, print_outcome)
-    write_atomic(outputs / REPRODUCTION, render_reproduction(results, asked.profile, outputs))
+    write_atomic(outputs / REPRODUCTION, render_reproduction(results, asked.profile, outputs, not asked.names))
     print(f"\nreproduction: {outputs / REPRODUCTION}")
     return 0 if all_ok else 1
 

@@ -78,6 +78,10 @@ def test_time_left_counts_each_run_at_the_runs_most_like_it():
     one_left = time_left({"algo=a,seed=0": 1000.0}, {"algo=a,seed=1": 0.0, "algo=a,seed=2": 0.9}, 8)
     assert f"(about {as_duration(1000.0)} at its 8 workers)" in one_left  # no sooner than its longest run left
     assert time_left(known, {}) == "  nothing left to run"
+    assert time_left(known, pending).endswith(  # the PPO run on task b and the DroQ run have no like run
+        "; 2 of the runs left share their swept values with no such run, so their time is a guess from unlike runs"
+    )
+    assert "guess" not in time_left(known, {"algo=sac,seed=3,task=b": 0.0})
     assert "no estimate" in time_left({}, pending)
 
 

@@ -102,11 +102,14 @@ def export_tables(study_dir: Path, table_format: str, out_dir: Path, force: bool
     folder = out_dir / TABLES
     if folder.exists() and not folder.is_dir():
         raise ConfigError(f"{folder} is a file, not a folder for the tables: kept; move it and export again")
-    texts = {
+    outcome = study_outcome(study_dir)
+    texts = {  # a CSV has no caption: its profile goes in a column, as in summary.csv
         folder / f"{name}{FORMATS[table_format]}": (
-            latex(title, table) if table_format == "latex" else table.to_csv(index=False, lineterminator="\n")
+            latex(title, table)
+            if table_format == "latex"
+            else table.assign(profile=outcome.profile).to_csv(index=False, lineterminator="\n")
         )
-        for name, (title, table) in export_frames(study_outcome(study_dir)).items()
+        for name, (title, table) in export_frames(outcome).items()
     }
     blocked = next((path for path in texts if path.is_dir()), None)
     if blocked is not None:

@@ -84,8 +84,11 @@ def tally_of(results: list[dict[str, Any]], kind: str) -> str:
 
 
 def title_of(profile: str, studies: list[str] | None = None) -> str:
-    """The document's title; it names the studies when only some were asked for; smoke says it is no reproduction."""
-    named = "" if studies is None else ", ".join(f"`{name}`" for name in studies)
+    """The document's title; it names the studies when only some were asked for; smoke says it is no reproduction.
+
+    `studies` are their labels as the document writes them: "`fish_drqv2` (profile `cpu`)".
+    """
+    named = "" if studies is None else ", ".join(studies)
     if profile == SMOKE:
         scope = named or "the four papers' studies"
         return f"# Smoke run of {scope} ({SMOKE_CAVEAT})"
@@ -96,8 +99,10 @@ def title_of(profile: str, studies: list[str] | None = None) -> str:
 def render_reproduction(results: list[dict[str, Any]], profile: str, outputs: Path, every_study: bool = True) -> str:
     """The markdown: a scoreboard of papers × verdicts, then per paper each study's claims, departures, figures."""
     papers = sorted({r["spec"].paper for r in results})
+    heading = SMOKE if results and all(r["profile"] == SMOKE for r in results) else profile
+    labels = [f"`{r['spec'].name}`" + own_profile(r, heading) for r in results]
     lines = [
-        title_of(profile, None if every_study else [r["spec"].name for r in results]),
+        title_of(heading, None if every_study else labels),
         "",
         f"Profile `{profile}`, written {now()}. Each verdict is computed from its study's own records over its",
         "runs (the mean, the IQM from 10 runs; 95% intervals: a bootstrap from 5 runs, a t-interval below); a",

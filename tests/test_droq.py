@@ -86,6 +86,7 @@ def test_dropout_masks_drop_the_rate_independently_in_each_critic():
     both = ((1 - keep[0]) * (1 - keep[1])).mean().item()
     assert abs(both - 0.05**2) < 5 * np.sqrt(0.05**2 / keep[0].numel())  # independent between the critics
     assert not torch.equal(keep, keep_mask(torch.Size((2, 512, 256)), drop_levels))
+    assert keep_mask(torch.Size((3,)), drop_levels, torch.zeros(1, dtype=torch.float64)).dtype == torch.float64
     assert CriticEnsemble(2, (5, 8), dropout_rate=0.05, layer_norm=True).dropout_rate == drop_levels / 2**16
 
 
@@ -99,7 +100,7 @@ def test_with_dropout_the_stacked_critics_compute_what_separate_ones_do_under_th
     generator = torch.Generator().manual_seed(3)
     masks = [(torch.rand(2, 64, width, generator=generator) >= rate).float() for width in sizes[1:]]
     drawn = iter(masks)
-    monkeypatch.setattr(critic_ensemble, "keep_mask", lambda shape, levels: next(drawn))
+    monkeypatch.setattr(critic_ensemble, "keep_mask", lambda shape, levels, like: next(drawn))
     inputs = torch.randn(64, sizes[0], generator=generator)
     stacked = ensemble.train()(inputs)
     separate = []

@@ -40,6 +40,12 @@ def test_csv_tables_hold_every_claim_with_its_verdict_and_the_study_s_own_table(
     measured = pd.read_csv(study / "tables" / "table_1_depth_control_measured.csv")
     summary = pd.read_csv(study / "summary.csv")
     assert measured["hold_error_m"].tolist() == summary["hold_error_m"].tolist()  # full precision
+    for table in (claims, measured, pd.read_csv(study / "tables" / "values.csv")):  # a CSV has no caption
+        assert (
+            set(table["profile"])
+            == set(summary["profile"])
+            == {json.loads((study / "sweep.json").read_text())["profile"]}
+        )
 
 
 def test_latex_tables_are_booktabs_tables_with_their_text_and_symbols_escaped_for_pdflatex(study):

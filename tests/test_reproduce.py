@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from bioswim.cli import main
 from bioswim.errors import ConfigError
 from bioswim.papers import papers
-from bioswim.reproduction import made_by, read_request, short_commit, title_of
+from bioswim.reproduction import made_by, read_request, render_reproduction, short_commit, title_of
 from bioswim.sweep.study_spec import list_studies, load_study
 
 
@@ -176,8 +176,20 @@ def test_a_claim_links_the_figure_whose_caption_names_its_paper_figure():
 
 def test_the_title_names_the_studies_when_only_some_were_asked_for():
     assert title_of("full") == "# Reproduction of the four papers"
-    assert title_of("full", ["fish_ppo", "ubot_pgpe"]) == (
+    assert title_of("full", ["`fish_ppo`", "`ubot_pgpe`"]) == (
         "# Reproduction of some of the four papers' studies: `fish_ppo`, `ubot_pgpe`"
     )
-    assert title_of("cpu", ["fish_drqv2"]).endswith("`fish_drqv2` (profile `cpu`)")
-    assert title_of("smoke", ["fish_speed"]).startswith("# Smoke run of `fish_speed` (checks that the pipeline runs")
+    assert title_of("cpu", ["`fish_drqv2`"]).endswith("`fish_drqv2` (profile `cpu`)")
+    assert title_of("smoke", ["`fish_speed`"]).startswith("# Smoke run of `fish_speed` (checks that the pipeline")
+
+
+def test_the_title_says_the_profile_each_named_study_ran_at(tmp_path):
+    """`bioswim reproduce fish_drqv2 fish_drqv2.profile=cpu` is not paper scale, nor a smoke study a reproduction."""
+    spec = load_study(list_studies()["fish_drqv2"])
+    cpu = {"spec": spec, "profile": "cpu", "folder": tmp_path, "claims": [], "counts": "3 runs (3 ok)"}
+    cpu.update(deviations=[], commits={})
+    assert render_reproduction([cpu], "full", tmp_path, every_study=False).splitlines()[0] == (
+        "# Reproduction of some of the four papers' studies: `fish_drqv2` (profile `cpu`)"
+    )
+    smoke = {**cpu, "profile": "smoke"}
+    assert render_reproduction([smoke], "full", tmp_path, every_study=False).startswith("# Smoke run of `fish_drqv2` (")

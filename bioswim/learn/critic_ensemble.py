@@ -28,12 +28,17 @@ def uniform_parameter(shape: Sequence[int], fan_in: int) -> nn.Parameter:
     return nn.Parameter(torch.empty(shape).uniform_(-bound, bound))
 
 
-def keep_mask(shape: torch.Size, drop_levels: int) -> torch.Tensor:
-    """A float mask, 0 where an element is dropped (probability drop_levels / 2¹⁶, from 16 random bits), else 1."""
+def keep_mask(shape: torch.Size, drop_levels: int, like: torch.Tensor | None = None) -> torch.Tensor:
+    """A mask, 0 where an element is dropped (probability drop_levels / 2¹⁶, from 16 random bits), else 1.
+
+    Of `like`'s dtype and device (float32 on the CPU without it).
+    """
+    dtype, device = (torch.float32, None) if like is None else (like.dtype, like.device)
     count = math.prod(shape)
-    words = torch.empty((count + 3) // 4, dtype=torch.int64).random_(-(2**63), None)  # all 64 bits random
-    bits = words.view(torch.int16)[:count].view(shape).float()  # uniform on the integers -2¹⁵ … 2¹⁵ - 1
-    return torch.ge(bits, drop_levels - 2 ** (BITS - 1), out=torch.empty(shape))  # a float out: 5× a bool's speed
+    words = torch.empty((count + 3) // 4, dtype=torch.int64, device=device).random_(-(2**63), None)  # 64 bits
+    bits = words.view(torch.int16)[:count].view(shape).to(dtype)  # uniform on the integers -2¹⁵ … 2¹⁵ - 1
+    mask = torch.empty(shape, dtype=dtype, device=device)
+    return torch.ge(bits, drop_levels - 2 ** (BITS - 1), out=mask)  # into a float out: 5× a bool's speed
 
 
 class CriticEnsemble(nn.Module):
@@ -69,7 +74,7 @@ class CriticEnsemble(nn.Module):
 
     def forward(self, inputs: torch.Tensor) -> torch.Tensor:
         """The critics' values of a batch of inputs: shape (n_critics, batch, 1)."""
-        first = self.input_weight.view(inputs.shape[1], self.n_critics, -1).transpose(0, 1)
+        first = self.input_weight.view(self.sizes[0], self.n_critics, -1).transpose(0, 1)
         shared = inputs.expand(self.n_critics, *inputs.shape)
         hidden = self._after_linear(torch.baddbmm(self.input_bias.view(self.n_critics, 1, -1), shared, first), 0)
         for layer, (weight, bias) in enumerate(zip(self.hidden_weights, self.hidden_biases, strict=True), 1):
@@ -79,7 +84,7 @@ class CriticEnsemble(nn.Module):
     def _after_linear(self, hidden: torch.Tensor, layer: int) -> torch.Tensor:
         scale = 1.0  # inverted dropout's 1 / (1 - rate) on the kept elements
         if self.training and self.drop_levels > 0:
-            hidden = hidden * keep_mask(hidden.shape, self.drop_levels)
+            hidden = hidden * keep_mask(hidden.shape, self.drop_levels, hidden)
             scale = 1.0 / (1.0 - self.dropout_rate)
         if self.layer_norm:  # LayerNorm(scale·h, ε) = LayerNorm(h, ε / scale²): the scale lands in ε
             normalized = functional.layer_norm(hidden, hidden.shape[-1:], eps=LAYER_NORM_EPS / scale**2)

@@ -7,7 +7,8 @@ both trained in this one process, four runs each in the order A B B A A B B A. B
 time, each line's gain over the one before being its share: 16 envs (one policy call for all), minibatches of
 512, the envs stepped in 2 threads (the calling one and a worker), Adam fused into one kernel, and reward
 normalization. Last, the physics ceiling: raw `mj_step` alone, in as many threads as ppo_hexapod's env
-threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1), against the defaults' rate.
+threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1), against the defaults' rate, and
+where ppo_hexapod's time goes: collecting rollouts (the physics' share at that ceiling) and training.
 `python bench/hexapod.py ppo` measures only PPO.
 """
 
@@ -74,6 +75,30 @@ def ppo_rate(algo_name: str, overrides: dict, steps: int) -> float:
     return rate
 
 
+def ppo_time_split(steps: int = PPO_STEPS["levers"]) -> tuple[float, float, float]:
+    """algo=ppo_hexapod's seconds collecting rollouts and training on them, and its env steps, in one run."""
+    task = make_task("terrain_walk", make_robot("hexapod"))
+    model = make_algo("ppo_hexapod", profile="full", progress_bar=False).build(task, seed=0)
+    seconds = {"collect_rollouts": 0.0, "train": 0.0}
+
+    def timed(name: str):
+        method = getattr(model, name)
+
+        def call(*args, **kwargs):
+            start = time.perf_counter()
+            result = method(*args, **kwargs)
+            seconds[name] += time.perf_counter() - start
+            return result
+
+        return call
+
+    for name in seconds:
+        setattr(model, name, timed(name))
+    model.learn(steps)
+    model.get_env().close()
+    return seconds["collect_rollouts"], seconds["train"], model.num_timesteps
+
+
 def physics_ceiling(threads: int, steps: int = CHUNKS * CALLS) -> float:
     """Raw mj_step(nstep) calls/s from the flat walk's start, `threads` robots at once, at PPO's first actions."""
     tasks = [make_task("terrain_walk", make_robot("hexapod"), episode_steps=10**6) for _ in range(threads)]
@@ -134,6 +159,9 @@ def main() -> None:
     ceiling = physics_ceiling(threads)
     print(f"physics ceiling: raw mj_step in {threads} threads at PPO's first actions {ceiling:.0f} env steps/s, "
           f"×{ceiling / defaults:.2f} SB3's defaults")  # fmt: skip
+    collect, train, steps = ppo_time_split()
+    print(f"algo=ppo_hexapod's time: collecting rollouts {collect:.1f} s ({collect / (collect + train):.0%}; the "
+          f"physics at its ceiling would take {steps / ceiling:.1f} s of it), training {train:.1f} s")  # fmt: skip
 
 
 if __name__ == "__main__":

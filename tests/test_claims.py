@@ -317,6 +317,20 @@ def test_the_margin_that_decides_the_diagonal_is_the_one_reported():
     assert key == "weakest margin (rival tr=2)" and row[key]["interval"][0] < 0 < row[key]["interval"][1]
 
 
+def test_a_failing_margin_is_the_one_reported_when_a_noisier_one_reaches_lower():
+    """A row that fails says which rival beat it, not a wider margin that only straddles 0."""
+    table = {  # on terrain 0: own 8.0; rival 1 steadily beats it (10.0); rival 2 spread over 1-14 m
+        0.0: {0.0: [7.9, 8.0, 8.1]},
+        1.0: {0.0: [9.9, 10.0, 10.1]},
+        2.0: {0.0: [1.0, 7.0, 14.0]},
+    }
+    result = claims_sweeps.best_on_own_condition(terrain_rows(table), "d", "tr", "ev")
+    row = result.measured["ev=0"]
+    assert row["verdict"] == result.verdict == FAILS
+    (key,) = [k for k in row if k.startswith("weakest margin")]
+    assert key == "weakest margin (rival tr=1)" and row[key]["interval"][1] < 0
+
+
 @pytest.mark.parametrize(
     ("flat", "rugged", "verdict"),
     [

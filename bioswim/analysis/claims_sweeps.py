@@ -203,8 +203,9 @@ def best_on_own_condition(summary: pd.DataFrame, value: str, trained: str, evalu
             verdicts.append(INCONCLUSIVE)
             continue
         margins = {t: difference_interval(own, v) for t, v in rivals.items()}
-        weakest = min(margins, key=lambda t: lower_end(margins[t]))  # the margin that decides the verdict
-        verdict = combine(decide(m, ">", 0.0) for m in margins.values())
+        verdicts_of = {t: decide(m, ">", 0.0) for t, m in margins.items()}
+        verdict = combine(verdicts_of.values())
+        weakest = deciding_margin(margins, verdicts_of)
         measured[f"{evaluated}={condition:g}"] = {
             "own": round(float(own.mean()), 4),
             f"weakest margin (rival {trained}={weakest:g})": margins[weakest].as_dict(),
@@ -216,6 +217,19 @@ def best_on_own_condition(summary: pd.DataFrame, value: str, trained: str, evalu
     return ClaimResult(
         expected, measured or "no finished runs", combine(verdicts), "own − each rival > 0", "difference of means", runs
     )
+
+
+def deciding_margin(margins: dict, verdicts: dict[Any, str]) -> Any:
+    """The rival whose margin decides a row: where one fails, the one furthest below 0; else the lowest lower end."""
+    failing = [rival for rival, verdict in verdicts.items() if verdict == FAILS]
+    if failing:
+        return min(failing, key=lambda rival: upper_end(margins[rival]))
+    return min(margins, key=lambda rival: lower_end(margins[rival]))
+
+
+def upper_end(interval) -> float:
+    """An interval's upper end, or its estimate where it has none (one run)."""
+    return interval.high if math.isfinite(interval.high) else interval.estimate
 
 
 def lower_end(interval) -> float:

@@ -24,7 +24,7 @@ from stable_baselines3.common.preprocessing import get_action_dim
 from stable_baselines3.common.torch_layers import create_mlp
 from stable_baselines3.common.vec_env import VecEnvWrapper
 from stable_baselines3.sac.policies import SACPolicy
-from timing import in_abba_order, rate
+from timing import in_abba_order, rate, round_ratios
 from torch import nn
 
 import bioswim  # noqa: F401
@@ -176,12 +176,6 @@ def droq_updates(env, updates: int = 200, rounds: int = 5) -> None:
         print(f"DroQ, {name}: {np.mean(rates):6.1f} updates/s ({len(rates)} runs)")
     print(f"  ratio {sum(now) / sum(before):.2f} (target ≥ 2, the same update; {round_ratios(before, now)}); "
           f"with policy_delay=20 {sum(delayed) / sum(before_again):.2f}")  # fmt: skip
-
-
-def round_ratios(first: list[float], second: list[float]) -> str:
-    """The range of the ratio second / first over the A B B A rounds of `in_abba_order`, as text."""
-    ratios = [sum(second[i : i + 2]) / sum(first[i : i + 2]) for i in range(0, len(first), 2)]
-    return f"{min(ratios):.2f} to {max(ratios):.2f} over {len(ratios)} rounds"
 
 
 if __name__ == "__main__":

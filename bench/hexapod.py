@@ -63,11 +63,15 @@ def rates(roughness_h: float) -> tuple[float, float]:
     return CHUNKS * CALLS / raw, CHUNKS * CALLS / env
 
 
+def ppo_model(algo_name: str, overrides: dict | None = None):
+    """`SB3Learner.build`'s PPO on the flat-ground walk, seed 0, at the algo's full profile."""
+    task = make_task("terrain_walk", make_robot("hexapod"))
+    return make_algo(algo_name, profile="full", progress_bar=False, **(overrides or {})).build(task, seed=0)
+
+
 def ppo_rate(algo_name: str, overrides: dict, steps: int) -> float:
     """Env steps/s of `SB3Learner.build`'s PPO learning `steps` env steps on the flat-ground walk."""
-    task = make_task("terrain_walk", make_robot("hexapod"))
-    algo = make_algo(algo_name, profile="full", progress_bar=False, **overrides)
-    model = algo.build(task, seed=0)
+    model = ppo_model(algo_name, overrides)
     start = time.perf_counter()
     model.learn(steps)
     rate = model.num_timesteps / (time.perf_counter() - start)
@@ -77,8 +81,7 @@ def ppo_rate(algo_name: str, overrides: dict, steps: int) -> float:
 
 def ppo_time_split(steps: int = PPO_STEPS["levers"]) -> tuple[float, float, float]:
     """algo=ppo_hexapod's seconds collecting rollouts and training on them, and its env steps, in one run."""
-    task = make_task("terrain_walk", make_robot("hexapod"))
-    model = make_algo("ppo_hexapod", profile="full", progress_bar=False).build(task, seed=0)
+    model = ppo_model("ppo_hexapod")
     seconds = {"collect_rollouts": 0.0, "train": 0.0}
 
     def timed(name: str):

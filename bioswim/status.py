@@ -169,7 +169,8 @@ def time_left(known: dict[str, float], pending: dict[str, float], workers: int =
     seconds, runs = sum(each), sum(1.0 - done for done in pending.values())
     side_by_side = max(seconds / min(workers, len(each)), max(each))  # no sooner than its longest run left
     together = f" (about {as_duration(side_by_side)} at its {workers} workers)" if workers > 1 else ""
-    unlike = sum(1 for name in pending if swept_values(name) not in parts.values())
+    like = set(parts.values())
+    unlike = sum(1 for name in pending if swept_values(name) not in like)
     guessed = (
         f"; {unlike} of the runs left share their swept values with no such run, so their time is a guess from"
         " unlike runs" if unlike else ""

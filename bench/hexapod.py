@@ -4,8 +4,9 @@ Targets: env step ≥ 85% of the raw `mujoco.mj_step(model, data, nstep=frame_sk
 alternating chunks so that both see the same load; PPO with `algo=ppo_hexapod` ≥ 4× the env steps/s of SB3's
 PPO with its defaults (`algo=ppo`: one env, minibatch 64, 10 epochs) on the same flat-ground walk (issue 21),
 both trained in this one process, four runs each in the order A B B A A B B A. Before that, the levers one at a
-time, each line's gain over the one before being its share: 16 envs (one policy call for all), minibatches of
-512, the envs stepped in 2 threads (the calling one and a worker), Adam fused into one kernel, and reward
+time, each line's gain over the one before being its share: 16 envs on the walk's batched path (one policy call
+and one numpy observation and reward for all), minibatches of 512, the robots stepped in 2 threads (the calling
+one and a worker, each taking the next robot not yet taken), Adam fused into one kernel, and reward
 normalization. Last, the physics ceiling: raw `mj_step` alone, in as many threads as ppo_hexapod's env
 threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1), against the defaults' rate, and
 where ppo_hexapod's time goes: collecting rollouts (the physics' share at that ceiling) and training.
@@ -29,9 +30,9 @@ ABBA_ROUNDS = 2  # A B B A twice: one PPO run varies by ±10% here, the machine'
 PPO_STEPS = {"defaults": 16_384, "levers": 49_152}  # env steps each PPO is trained for (15-20 s each here)
 LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=ppo) to algo=ppo_hexapod
     "SB3's defaults (algo=ppo)": ("ppo", {}),
-    "+ 16 envs": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256}}),
+    "+ 16 envs (the batched walk)": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256}}),
     "+ minibatch 512": ("ppo", {"n_envs": 16, "hyperparameters": {"n_steps": 256, "batch_size": 512}}),
-    "+ 2 env threads": (
+    "+ 2 threads stepping the robots": (
         "ppo_hexapod",
         {"normalize_rewards": False, "policy_kwargs": {"optimizer_kwargs": {"fused": False}}},
     ),

@@ -13,7 +13,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 # bottom to top: a room may import the rooms of the layers below its own, never its own layer's others or above
 LAYERS = [
-    {"wording"},  # counts in plain English, for messages and reports
+    {"wording", "work_threads"},  # counts in plain English, for messages and reports; threads sharing out a range
     {"errors", "quantities"},  # quantities: the typed physical quantities of config keys, with their ranges
     {"files"},  # every file read as UTF-8 YAML, JSON or CSV: a bad file is one line
     {"provenance", "config", "lock", "interrupts"},

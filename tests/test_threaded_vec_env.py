@@ -1,7 +1,12 @@
-"""ppo_hexapod's speed levers: ThreadedVecEnv gives DummyVecEnv's transitions (resets included); fused Adam SB3's."""
+"""ThreadedVecEnv gives DummyVecEnv's transitions (resets included), a slow env stalling no other.
+
+Also ppo_hexapod's other speed lever that is not the batched walk: its fused Adam takes SB3's Adam's steps.
+"""
 
 import copy
+import threading
 
+import gymnasium as gym
 import numpy as np
 import pytest
 from stable_baselines3.common.monitor import Monitor
@@ -57,6 +62,37 @@ def test_an_env_error_reaches_the_caller():
     with pytest.raises(ValueError):
         env.step(np.zeros((2, 3), dtype=np.float32))  # the wrong action shape fails inside a thread
     env.close()
+
+
+class Waits(gym.Env):
+    """A one-number env whose step waits (up to 10 s) for an event: a slow env; it records whether the event came."""
+
+    observation_space = gym.spaces.Box(-1.0, 1.0, shape=(1,))
+    action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,))
+
+    def __init__(self, wait_for: threading.Event | None = None, sets: threading.Event | None = None) -> None:
+        self.wait_for, self.sets, self.came = wait_for, sets, []
+
+    def reset(self, *, seed=None, options=None):
+        return np.zeros(1, dtype=np.float32), {}
+
+    def step(self, action):
+        if self.wait_for is not None:
+            self.came.append(self.wait_for.wait(timeout=10.0))
+        if self.sets is not None:
+            self.sets.set()
+        return np.zeros(1, dtype=np.float32), 0.0, False, False, {}
+
+
+def test_a_slow_env_holds_up_no_other():
+    """Env 0 waits for env 2: fixed slices (0, 2 in one thread) would stall it; taking envs as they come does not."""
+    stepped = threading.Event()
+    envs = [Waits(wait_for=stepped), Waits(), Waits(sets=stepped), Waits()]
+    vec_env = ThreadedVecEnv([lambda env=env: env for env in envs], 2)
+    vec_env.reset()
+    vec_env.step(np.zeros((4, 1), dtype=np.float32))
+    vec_env.close()
+    assert envs[0].came == [True]
 
 
 def test_threads_must_be_positive():

@@ -87,14 +87,16 @@ class SB3Learner:
         """The SB3 model on n_envs copies of the task, logging to TensorBoard in `tensorboard_dir` or nowhere.
 
         The copies run as one batched env when the task has a batched path and n_envs > 1 (for one env the
-        task's scalar step is faster), else as SB3's DummyVecEnv of Monitored copies, stepped in `env_threads`
-        threads (`ThreadedVecEnv`: a MuJoCo task's physics runs outside the GIL).
+        task's scalar step is faster; a MuJoCo task's path steps its robots in `env_threads` threads), else as
+        SB3's DummyVecEnv of Monitored copies, stepped in `env_threads` threads (`ThreadedVecEnv`: a MuJoCo
+        task's physics runs outside the GIL).
         """
         import torch
         from stable_baselines3.common.monitor import Monitor
 
         torch.set_num_threads(self.torch_threads)
-        batched = task.vectorized(self.n_envs) if hasattr(task, "vectorized") and self.n_envs > 1 else None
+        has_path = hasattr(task, "vectorized") and self.n_envs > 1
+        batched = task.vectorized(self.n_envs, self.env_threads) if has_path else None
         if batched is not None:
             env = BatchedVecEnv(batched)
         else:

@@ -1,4 +1,4 @@
-"""An SB3 `VecEnv` over a Gymnasium `VectorEnv` that steps all its envs in one call (one numpy step)."""
+"""An SB3 `VecEnv` over a Gymnasium `VectorEnv` that steps all its envs in one call (numpy, or robots in threads)."""
 
 from __future__ import annotations
 
@@ -7,15 +7,17 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from gymnasium.vector import VectorEnv
+from gymnasium.vector import AutoresetMode, VectorEnv
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
 
 class BatchedVecEnv(VecEnv):
-    """SB3 view of a batched Gymnasium vector env whose episodes all end on the same step.
+    """SB3 view of a batched Gymnasium vector env: envs reset on the step their episode ends (SB3's convention).
 
-    It resets on the step that ends the episodes (SB3's convention), puts each env's final observation in
-    `infos[i]["terminal_observation"]`, and reports episodes in `infos[i]["episode"]` as SB3's Monitor does.
+    A vector env with same-step autoreset resets its ended envs itself and hands their last observations in
+    `info["final_obs"]`; one with next-step autoreset must end all its episodes together, and this resets it.
+    Each ended env's last observation goes into `infos[i]["terminal_observation"]`, its episode into
+    `infos[i]["episode"]` as SB3's Monitor reports it.
     """
 
     def __init__(self, vector_env: VectorEnv) -> None:
@@ -40,20 +42,26 @@ class BatchedVecEnv(VecEnv):
         self._actions = actions
 
     def step_wait(self):
-        """Step every env at once; on the episodes' end, record them and reset."""
-        observations, rewards, terminated, truncated, _ = self.vector_env.step(self._actions)
+        """Step every env at once; record each episode that ended, and reset its env."""
+        observations, rewards, terminated, truncated, info = self.vector_env.step(self._actions)
         dones = np.logical_or(terminated, truncated)
         self._returns += rewards
         self._lengths += 1
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
         if dones.any():
-            if not dones.all():
-                raise RuntimeError("BatchedVecEnv needs envs whose episodes end together")
-            for i, info in enumerate(infos):
-                info["terminal_observation"] = observations[i]
-                info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-                info["episode"] = {"r": self._returns[i], "l": int(self._lengths[i]), "t": time.time() - self._started}
-            observations = self.reset()
+            same_step = self.vector_env.metadata.get("autoreset_mode") == AutoresetMode.SAME_STEP
+            if not (same_step or dones.all()):
+                raise RuntimeError("BatchedVecEnv needs envs whose episodes end together, or same-step autoreset")
+            last_observations = info["final_obs"] if same_step else observations
+            for i in np.flatnonzero(dones):
+                infos[i]["terminal_observation"] = last_observations[i]
+                infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+                elapsed = time.time() - self._started
+                infos[i]["episode"] = {"r": self._returns[i], "l": int(self._lengths[i]), "t": elapsed}
+            self._returns[dones] = 0.0
+            self._lengths[dones] = 0
+            if not same_step:
+                observations = self.reset()
         return observations, rewards.astype(np.float32), dones, infos
 
     def close(self) -> None:

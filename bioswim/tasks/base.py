@@ -6,6 +6,8 @@ from collections.abc import Callable
 from typing import Any, Protocol
 
 import numpy as np
+from gymnasium.vector import VectorEnv
+from gymnasium.vector.utils import batch_space
 
 Metrics = dict[str, Any]  # one value per metric: a summary row's columns
 Series = dict[str, np.ndarray]  # columns of one table (an episode's time series, a sweep)
@@ -43,3 +45,15 @@ class EpisodeRecord(Protocol):
     def result(self) -> tuple[Metrics, Series]:
         """The episode's metrics and its time series."""
         ...
+
+
+class TaskVector(VectorEnv):
+    """A task's batched path, `task.vectorized(num_envs, threads)` where it has one: num_envs copies as a VectorEnv."""
+
+    def __init__(self, task: Task, num_envs: int) -> None:
+        self.task = task
+        self.num_envs = num_envs
+        self.single_observation_space = task.observation_space
+        self.single_action_space = task.action_space
+        self.observation_space = batch_space(task.observation_space, num_envs)
+        self.action_space = batch_space(task.action_space, num_envs)

@@ -18,7 +18,10 @@ from bioswim.entries import build, entry_values
 from bioswim.tasks.views import robot_view
 
 RENDER_MODES = ["rgb_array"]
-FISH_VECTOR = "bioswim.tasks.swim_speed_vector:make_fish_speed_vector"  # the ODE fish's batched numpy path
+VECTORS = {  # (task, robot entry) → its vector entry point: gym.make_vec(id, vectorization_mode="vector_entry_point")
+    ("swim_speed", "fish_ode"): "bioswim.tasks.swim_speed_vector:make_fish_speed_vector",  # the batched numpy path
+    ("terrain_walk", "hexapod"): "bioswim.tasks.terrain_walk_vector:make_hexapod_terrain_vector",  # robots in threads
+}
 ENVS: dict[str, dict[str, Any]] = {  # id → the task and robot entries (conf/), and keys of its own
     "bioswim/FishSpeed-v0": {"task": "swim_speed", "robot_entry": "fish_ode"},
     "bioswim/FishSpeedDiscrete-v0": {"task": "swim_speed", "robot_entry": "fish_ode", "action": "discrete"},
@@ -91,5 +94,5 @@ def register_envs() -> None:
     """Register every bioswim environment with Gymnasium (once)."""
     for env_id, kwargs in ENVS.items():
         if env_id not in gym.registry:
-            vector = FISH_VECTOR if kwargs["robot_entry"] == "fish_ode" else None
+            vector = VECTORS.get((kwargs["task"], kwargs["robot_entry"]))
             gym.register(id=env_id, entry_point=make_env, vector_entry_point=vector, kwargs=kwargs)

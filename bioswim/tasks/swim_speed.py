@@ -206,8 +206,12 @@ class SwimSpeed(gym.Env):
         columns.update({name: states[keep, k] for k, name in enumerate(self.robot.READOUTS)})
         return columns
 
-    def vectorized(self, num_envs: int):
-        """This task for num_envs fish at once on the batched numpy path (a Gymnasium VectorEnv); None without one."""
+    def vectorized(self, num_envs: int, threads: int = 1):
+        """This task for num_envs fish at once on the batched numpy path (a Gymnasium VectorEnv); None without one.
+
+        The path is one numpy step for all the fish, in the calling thread: `threads` is not used.
+        """
+        del threads
         from bioswim.tasks.swim_speed_vector import SwimSpeedVector
 
         return SwimSpeedVector(self, num_envs) if isinstance(self.robot, FishODE) else None

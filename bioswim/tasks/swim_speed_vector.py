@@ -5,26 +5,21 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from gymnasium.vector import AutoresetMode, VectorEnv
-from gymnasium.vector.utils import batch_space
+from gymnasium.vector import AutoresetMode
 
 from bioswim.robots.divergence import Diverged
 from bioswim.robots.fish_ode import BatchIntegrator
+from bioswim.tasks.base import TaskVector
 from bioswim.tasks.swim_speed import DISCRETE_COMMANDS, SpeedOverWindow, SwimSpeed
 
 
-class SwimSpeedVector(VectorEnv):
+class SwimSpeedVector(TaskVector):
     """Many ODE fish in the speed task on the batched numpy path; all episodes start and end together."""
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
 
     def __init__(self, task: SwimSpeed, num_envs: int) -> None:
-        self.task = task
-        self.num_envs = num_envs
-        self.single_observation_space = task.observation_space
-        self.single_action_space = task.action_space
-        self.observation_space = batch_space(task.observation_space, num_envs)
-        self.action_space = batch_space(task.action_space, num_envs)
+        super().__init__(task, num_envs)
         self._limit = task.robot.command_limit_rad
         self._speed_bound = task.robot.speed_bound_m_s
         self._reset_state()

@@ -21,6 +21,16 @@ from bioswim.quantities import Duration, EpisodeSteps, SignedCoefficient
 from bioswim.tasks.control_steps import substeps
 
 
+def walk_reward(x_m, last_x_m, contacts, cases: np.ndarray, gait_weight: float):
+    """The paper's reward and the legs lifted, from x now and a step before and the feet's contacts (the last axis).
+
+    For one env (floats, 6 contacts) or many (arrays over envs, (envs, 6) contacts): the same operations either way.
+    """
+    lifted = 6 - np.count_nonzero(contacts, axis=-1)
+    case = np.where(lifted == 3, 1, np.where(lifted > 3, 2, 0))  # C2 the tripod, C3 more than 3 lifted, C1 the rest
+    return (x_m - last_x_m) + gait_weight * cases[case], lifted
+
+
 class TerrainWalk(gym.Env):
     """The hexapod walks along +x over its terrain; the reward is progress plus the paper's leg-count bonus."""
 
@@ -72,12 +82,10 @@ class TerrainWalk(gym.Env):
         robot.step(self._command, self.nstep)
         observation = self._observation()
         x = float(observation[0])
-        lifted = 6 - int(np.count_nonzero(observation[-6:]))
-        case = 1 if lifted == 3 else 2 if lifted > 3 else 0
-        reward = (x - self._last_x) + self.gait_weight * self.cases[case]
+        reward, lifted = walk_reward(x, self._last_x, observation[-6:], self.cases, self.gait_weight)
         self._last_x = x
         self._count += 1
-        info = {"legs_lifted": lifted, "x_m": x}
+        info = {"legs_lifted": int(lifted), "x_m": x}
         ended = robot.is_flipped() or robot.is_off_field()  # flipped, or at the field's end: it would fall off
         return observation, float(reward), ended, self._count >= self.episode_steps, info
 
@@ -91,6 +99,12 @@ class TerrainWalk(gym.Env):
         out[: configuration.size] = configuration
         out[configuration.size :] = robot.foot_contacts()
         return out
+
+    def vectorized(self, num_envs: int, threads: int):
+        """This task for num_envs robots at once, stepped in `threads` threads (a Gymnasium VectorEnv)."""
+        from bioswim.tasks.terrain_walk_vector import TerrainWalkVector
+
+        return TerrainWalkVector(self, num_envs, threads)
 
     def episode_record(self):
         """A record of the episode just reset, filled step by step (`bioswim.evaluate.episodes.run_episode`)."""

@@ -1,0 +1,85 @@
+"""Many hexapods walking one terrain at once: `bioswim/HexapodTerrain-v0`'s vector env, TerrainWalk's batched path.
+
+Env i gives the transitions TerrainWalk gives alone, number for number: the same physics (its robot a deep copy
+of the task's, stepped by `Hexapod.step`), observation, reward (`walk_reward`) and ends. Episodes end apart, so
+each env resets on the step its episode ends (Gymnasium's same-step autoreset): that step returns the new
+episode's first observation, with the last one in `info["final_obs"]` (masked by `info["_final_obs"]`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium.vector import AutoresetMode
+
+from bioswim.robots.hexapod_fleet import HexapodFleet
+from bioswim.tasks.base import TaskVector
+from bioswim.tasks.terrain_walk import TerrainWalk, walk_reward
+
+
+class TerrainWalkVector(TaskVector):
+    """num_envs copies of the land walk, their robots stepped together in `threads` threads."""
+
+    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
+
+    def __init__(self, task: TerrainWalk, num_envs: int, threads: int) -> None:
+        super().__init__(task, num_envs)
+        self.fleet = HexapodFleet(task.robot, num_envs, threads)
+        self._commands = np.zeros((num_envs, task.robot.joint_count))
+        self._count = np.zeros(num_envs, dtype=int)
+        self._last_x = np.zeros(num_envs)
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """Spawn every robot standing above the start of the terrain (no randomness: the seed only seeds np_random)."""
+        super().reset(seed=seed)
+        for index in range(self.num_envs):
+            self.fleet.reset(index)
+        self._count[:] = 0
+        observations = self._observations()
+        self._last_x[:] = self.fleet.configurations()[:, 0]
+        return observations, {}
+
+    def step(self, actions):
+        """Hold each env's joint velocities for one control step; an env whose episode ends resets in the same step."""
+        task = self.task
+        np.multiply(actions, task.robot.max_joint_speed_rad_s, out=self._commands)
+        self.fleet.step(self._commands, task.nstep)
+        observations = self._observations()
+        x = observations[:, 0].astype(np.float64)
+        rewards, _ = walk_reward(x, self._last_x, observations[:, -6:], task.cases, task.gait_weight)
+        self._last_x = x
+        self._count += 1
+        terminated = self.fleet.is_flipped() | self.fleet.is_off_field()
+        truncated = self._count >= task.episode_steps
+        ended = terminated | truncated
+        info: dict[str, Any] = {}
+        if ended.any():
+            info = {"final_obs": np.full(self.num_envs, None, dtype=object), "_final_obs": ended}
+            for index in np.flatnonzero(ended):
+                info["final_obs"][index] = observations[index].copy()
+                self.fleet.reset(index)
+                self._count[index] = 0
+            observations[ended] = self._observations()[ended]
+            self._last_x[ended] = self.fleet.configurations()[ended, 0]
+        return observations, rewards, terminated, truncated, info
+
+    def _observations(self) -> np.ndarray:
+        """TerrainWalk's observation of every env: (num_envs, 31) float32."""
+        out = np.empty((self.num_envs, *self.single_observation_space.shape), dtype=np.float32)
+        configurations = self.fleet.configurations()
+        out[:, : configurations.shape[1]] = configurations
+        out[:, configurations.shape[1] :] = self.fleet.foot_contacts()
+        return out
+
+    def close_extras(self, **kwargs: Any) -> None:
+        """Stop the fleet's threads (VectorEnv.close calls this once)."""
+        self.fleet.close()
+
+
+def make_hexapod_terrain_vector(num_envs: int = 1, threads: int = 1, **kwargs: Any) -> TerrainWalkVector:
+    """Gymnasium vector entry point: num_envs land walks stepped in `threads` threads (the keys `make_env` takes)."""
+    from bioswim.tasks.registry import make_env  # the registry names this entry point: imported when called
+
+    kwargs.pop("render_mode", None)
+    return TerrainWalkVector(make_env(**kwargs), num_envs, threads)

@@ -3,7 +3,7 @@
 Targets: env step ≥ 85% of the raw `mujoco.mj_step(model, data, nstep=frame_skip)` rate (issue 7), timed in
 alternating chunks so that both see the same load; PPO with `algo=ppo_hexapod` ≥ 4× the env steps/s of SB3's
 PPO with its defaults (`algo=ppo`: one env, minibatch 64, 10 epochs) on the same flat-ground walk (issue 21),
-both trained in this one process, four runs each in the order A B B A A B B A. Before that, the levers one at a
+both trained in this one process, six runs each, A B B A three times. Before that, the levers one at a
 time, each line's gain over the one before being its share: 16 envs on the walk's batched path (one policy call
 and one numpy observation and reward for all), minibatches of 512, the robots stepped in 2 threads (the calling
 one and a worker, each taking the next robot not yet taken), Adam fused into one kernel, and reward
@@ -26,7 +26,7 @@ from timing import in_abba_order
 from bioswim.entries import make_algo, make_robot, make_task
 
 CHUNKS, CALLS = 20, 100
-ABBA_ROUNDS = 2  # A B B A twice: one PPO run varies by ±10% here, the machine's own drift
+ABBA_ROUNDS = 3  # A B B A three times: one PPO run's rate drifts with the host's state, more for SB3's defaults
 PPO_STEPS = {"defaults": 16_384, "levers": 49_152}  # env steps each PPO is trained for (15-20 s each here)
 LEVERS = {  # each adds one lever to the line above, from SB3's defaults (algo=ppo) to algo=ppo_hexapod
     "SB3's defaults (algo=ppo)": ("ppo", {}),
@@ -137,7 +137,7 @@ def ppo_levers() -> None:
 
 
 def ppo_ratio() -> float:
-    """algo=ppo_hexapod's env steps/s against SB3's defaults', in the order A B B A twice; the defaults' mean."""
+    """algo=ppo_hexapod's env steps/s against SB3's defaults', A B B A in ABBA_ROUNDS rounds; the defaults' mean."""
     defaults, ours = in_abba_order(
         lambda: ppo_rate("ppo", {}, PPO_STEPS["defaults"]),
         lambda: ppo_rate("ppo_hexapod", {}, PPO_STEPS["levers"]),

@@ -21,7 +21,7 @@ import time
 
 import mujoco
 import numpy as np
-from timing import in_abba_order
+from timing import in_abba_order, round_ratios
 
 from bioswim.entries import make_algo, make_robot, make_task
 
@@ -145,7 +145,7 @@ def ppo_ratio() -> float:
     )
     print(f"PPO SB3's defaults {np.mean(defaults):.0f}, algo=ppo_hexapod {np.mean(ours):.0f} env steps/s "
           f"({len(ours)} runs each, A B B A × {ABBA_ROUNDS}; runs {min(defaults):.0f}–{max(defaults):.0f} and "
-          f"{min(ours):.0f}–{max(ours):.0f}): ×{sum(ours) / sum(defaults):.2f}  "
+          f"{min(ours):.0f}–{max(ours):.0f}): ×{sum(ours) / sum(defaults):.2f} ({round_ratios(defaults, ours)})  "
           "(target ≥ 4; ≥ 4,000 env steps/s)")  # fmt: skip
     return float(np.mean(defaults))
 

@@ -1,8 +1,8 @@
 """Threads that share out a range of indices: each takes the next index not yet taken, until none is left.
 
 For MuJoCo work whose `mj_step` releases the GIL: the calling thread works beside `threads − 1` pool workers,
-so no thread only waits, and an index that takes long (a robot with many contacts costs 2-3× a light one)
-holds up no queue of others behind it. Each index is worked on by one thread a call.
+so no thread only waits, and an index that takes long (a robot with many contacts costs more than a light
+one) holds up no queue of others behind it. Each index is worked on by one thread a call.
 """
 
 from __future__ import annotations

@@ -46,10 +46,14 @@ def test_batched_walk_steps_like_sb3s_dummy_vec_env(threads):
         np.testing.assert_array_equal(b_rew, d_rew)
         np.testing.assert_array_equal(b_done, d_done)
         for b, d in zip(b_info, d_info, strict=True):
-            assert ("terminal_observation" in b) == ("terminal_observation" in d)
+            assert b.keys() == d.keys()
+            assert (b["legs_lifted"], b["x_m"], b["TimeLimit.truncated"]) == (
+                d["legs_lifted"],
+                d["x_m"],
+                d["TimeLimit.truncated"],
+            )
             if "episode" in d:
                 np.testing.assert_array_equal(b["terminal_observation"], d["terminal_observation"])
-                assert b["TimeLimit.truncated"] == d["TimeLimit.truncated"]
                 assert b["episode"]["l"] == d["episode"]["l"]
                 assert b["episode"]["r"] == pytest.approx(d["episode"]["r"], abs=1e-6)  # Monitor rounds it to 1e-6
                 ends["truncated" if d["TimeLimit.truncated"] else "terminated"] += 1
@@ -67,6 +71,8 @@ def test_the_vector_env_resets_an_ended_env_in_the_same_step():
     np.testing.assert_array_equal(observations, first)  # the new episodes' first observations
     assert info["_final_obs"].all() and info["final_obs"][0].shape == (31,)
     assert not np.array_equal(info["final_obs"][0], first[0])  # the robot had moved by the episode's end
+    np.testing.assert_array_equal(info["final_info"]["x_m"], [final[0] for final in info["final_obs"]])
+    assert not info["_x_m"].any()  # the step's own values are the new episodes' (none yet), as Gymnasium's
     vector.close()
 
 
@@ -79,6 +85,13 @@ def test_gymnasium_builds_the_vector_env_from_its_id():
     vector.close()
 
 
+def test_the_vector_entry_point_refuses_a_render_mode():
+    with pytest.raises(ValueError, match="render_mode"):
+        gym.make_vec(
+            "bioswim/HexapodTerrain-v0", num_envs=2, vectorization_mode="vector_entry_point", render_mode="rgb_array"
+        )
+
+
 def test_a_diverged_copy_stops_the_fleet():
     fleet = HexapodFleet(make_robot("hexapod"), 3, 2)
     fleet.robots[1].data.qvel[0] = np.nan  # a blown-up copy
@@ -88,12 +101,12 @@ def test_a_diverged_copy_stops_the_fleet():
 
 
 def test_ppo_learns_on_the_batched_walk_what_it_learns_on_monitored_copies(monkeypatch):
-    """Two rollouts and their updates: the same policy to the last bit, with either env under it."""
+    """Two rollouts and their updates, episodes ending apart: the same policy to the last bit, either env under it."""
     parameters = []
     for batched in (True, False):
         if not batched:
             monkeypatch.delattr(TerrainWalk, "vectorized")
-        model = make_algo("ppo_hexapod", hyperparameters={"n_steps": 32}).build(short_walk(), seed=0)
+        model = make_algo("ppo_hexapod", hyperparameters={"n_steps": 32}).build(short_walk(flip_tilt_deg=2.0), seed=0)
         assert isinstance(model.get_env().venv, BatchedVecEnv) == batched
         model.learn(2 * 32 * model.n_envs)
         parameters.append([p.detach().clone() for p in model.policy.parameters()])

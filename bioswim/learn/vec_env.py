@@ -16,8 +16,9 @@ class BatchedVecEnv(VecEnv):
 
     A vector env with same-step autoreset resets its ended envs itself and hands their last observations in
     `info["final_obs"]`; one with next-step autoreset must end all its episodes together, and this resets it.
-    Each ended env's last observation goes into `infos[i]["terminal_observation"]`, its episode into
-    `infos[i]["episode"]` as SB3's Monitor reports it.
+    `infos[i]` holds env i's own info values (from Gymnasium's masked info arrays; an ended env's from
+    `final_info`) and `TimeLimit.truncated`, as DummyVecEnv's do; an ended env's last observation goes into
+    `infos[i]["terminal_observation"]`, its episode into `infos[i]["episode"]` as SB3's Monitor reports it.
     """
 
     def __init__(self, vector_env: VectorEnv) -> None:
@@ -47,7 +48,9 @@ class BatchedVecEnv(VecEnv):
         dones = np.logical_or(terminated, truncated)
         self._returns += rewards
         self._lengths += 1
-        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        infos = self._env_infos(info)
+        for i, env_info in enumerate(infos):
+            env_info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
         if dones.any():
             same_step = self.vector_env.metadata.get("autoreset_mode") == AutoresetMode.SAME_STEP
             if not (same_step or dones.all()):
@@ -55,7 +58,6 @@ class BatchedVecEnv(VecEnv):
             last_observations = info["final_obs"] if same_step else observations
             for i in np.flatnonzero(dones):
                 infos[i]["terminal_observation"] = last_observations[i]
-                infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
                 elapsed = time.time() - self._started
                 infos[i]["episode"] = {"r": self._returns[i], "l": int(self._lengths[i]), "t": elapsed}
             self._returns[dones] = 0.0
@@ -63,6 +65,17 @@ class BatchedVecEnv(VecEnv):
             if not same_step:
                 observations = self.reset()
         return observations, rewards.astype(np.float32), dones, infos
+
+    def _env_infos(self, info: dict[str, Any]) -> list[dict[str, Any]]:
+        """Each env's own info values, from the vector env's masked arrays (an ended env's from `final_info`)."""
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        for source in (info, info.get("final_info", {})):
+            for key, values in source.items():
+                if key.startswith("_") or key in ("final_obs", "final_info"):
+                    continue
+                for i in np.flatnonzero(source.get(f"_{key}", np.ones(self.num_envs, dtype=bool))):
+                    infos[i][key] = values[i].item() if isinstance(values[i], np.generic) else values[i]
+        return infos
 
     def close(self) -> None:
         """Close the vector env."""

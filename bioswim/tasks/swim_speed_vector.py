@@ -73,5 +73,6 @@ def make_fish_speed_vector(num_envs: int = 1, **kwargs: Any) -> SwimSpeedVector:
     """Gymnasium vector entry point: num_envs fish on the batched numpy path (the keys `make_env` takes)."""
     from bioswim.tasks.registry import make_env  # the registry names this entry point: imported when called
 
-    kwargs.pop("render_mode", None)
+    if kwargs.pop("render_mode", None) is not None:
+        raise ValueError("render_mode: the batched path draws nothing; gym.make(id, render_mode=...) draws one env")
     return SwimSpeedVector(make_env(**kwargs), num_envs)

@@ -3,7 +3,8 @@
 Env i gives the transitions TerrainWalk gives alone, number for number: the same physics (its robot a deep copy
 of the task's, stepped by `Hexapod.step`), observation, reward (`walk_reward`) and ends. Episodes end apart, so
 each env resets on the step its episode ends (Gymnasium's same-step autoreset): that step returns the new
-episode's first observation, with the last one in `info["final_obs"]` (masked by `info["_final_obs"]`).
+episode's first observation, with the last one in `info["final_obs"]` and that step's info values
+(`legs_lifted`, `x_m`) in `info["final_info"]`, each masked by its `_key` array as Gymnasium's infos are.
 """
 
 from __future__ import annotations
@@ -47,15 +48,18 @@ class TerrainWalkVector(TaskVector):
         self.fleet.step(self._commands, task.nstep)
         observations = self._observations()
         x = observations[:, 0].astype(np.float64)
-        rewards, _ = walk_reward(x, self._last_x, observations[:, -6:], task.cases, task.gait_weight)
+        rewards, lifted = walk_reward(x, self._last_x, observations[:, -6:], task.cases, task.gait_weight)
         self._last_x = x
         self._count += 1
         terminated = self.fleet.is_flipped() | self.fleet.is_off_field()
         truncated = self._count >= task.episode_steps
         ended = terminated | truncated
-        info: dict[str, Any] = {}
+        step_info = {"legs_lifted": lifted, "_legs_lifted": ~ended, "x_m": x.copy(), "_x_m": ~ended}
+        info: dict[str, Any] = step_info
         if ended.any():
-            info = {"final_obs": np.full(self.num_envs, None, dtype=object), "_final_obs": ended}
+            final_info = {"legs_lifted": lifted, "_legs_lifted": ended, "x_m": x.copy(), "_x_m": ended}
+            info = {**step_info, "final_info": final_info, "_final_info": ended}
+            info["final_obs"], info["_final_obs"] = np.full(self.num_envs, None, dtype=object), ended
             for index in np.flatnonzero(ended):
                 info["final_obs"][index] = observations[index].copy()
                 self.fleet.reset(index)
@@ -81,5 +85,6 @@ def make_hexapod_terrain_vector(num_envs: int = 1, threads: int = 1, **kwargs: A
     """Gymnasium vector entry point: num_envs land walks stepped in `threads` threads (the keys `make_env` takes)."""
     from bioswim.tasks.registry import make_env  # the registry names this entry point: imported when called
 
-    kwargs.pop("render_mode", None)
+    if kwargs.pop("render_mode", None) is not None:
+        raise ValueError("render_mode: the batched path draws nothing; gym.make(id, render_mode=...) draws one env")
     return TerrainWalkVector(make_env(**kwargs), num_envs, threads)

@@ -6,7 +6,7 @@ policy: MlpPolicy  # the SB3 policy class by name (MlpPolicy, CnnPolicy) or dott
 total_steps: 100000  # env-step budget
 eval_every_steps: 5000  # evaluate the deterministic policy every this many env steps
 checkpoint_every_steps: null  # a resumable checkpoint every this many env steps (null: 5% of total_steps; 0: none)
-n_envs: 1  # envs stepped together (the ODE fish runs them all in one numpy step)
+n_envs: 1  # envs stepped together (the ODE fish and the hexapod's walk have a batched path for them)
 env_threads: 1  # threads stepping the n_envs copies of a MuJoCo task (its mj_step runs outside Python's GIL)
 torch_threads: 1  # torch CPU threads of this run (one per run when runs go in parallel)
 progress_bar: ${profile.progress}  # SB3's progress bar (tqdm/rich) on stderr: on in the full and cpu profiles

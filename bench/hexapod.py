@@ -8,8 +8,9 @@ time, each line's gain over the one before being its share: 16 envs on the walk'
 and one numpy observation and reward for all), minibatches of 512, the robots stepped in 2 threads (the calling
 one and a worker, each taking the next robot not yet taken), Adam fused into one kernel, and reward
 normalization. Last, the physics ceiling: raw `mj_step` alone, in as many threads as ppo_hexapod's env
-threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1), against the defaults' rate, and
-where ppo_hexapod's time goes: collecting rollouts (the physics' share at that ceiling) and training.
+threads, at the actions PPO's first policy draws (N(0, 1) clipped to ±1), against the defaults' rate (one
+robot's states from the start: lighter than the states PPO's 16 robots visit), and where ppo_hexapod's time
+goes: collecting rollouts, stepping the robots within that (`HexapodFleet.step`), and training.
 `python bench/hexapod.py ppo` measures only PPO.
 """
 
@@ -80,13 +81,15 @@ def ppo_rate(algo_name: str, overrides: dict, steps: int) -> float:
     return rate
 
 
-def ppo_time_split(steps: int = PPO_STEPS["levers"]) -> tuple[float, float, float]:
-    """algo=ppo_hexapod's seconds collecting rollouts and training on them, and its env steps, in one run."""
+def ppo_time_split(steps: int = PPO_STEPS["levers"]) -> tuple[dict[str, float], int]:
+    """algo=ppo_hexapod's seconds collecting rollouts, stepping its robots within that, and training; its env steps."""
     model = ppo_model("ppo_hexapod")
-    seconds = {"collect_rollouts": 0.0, "train": 0.0}
+    fleet = model.get_env().venv.vector_env.fleet  # VecNormalize → BatchedVecEnv → TerrainWalkVector
+    seconds = {"collect_rollouts": 0.0, "step": 0.0, "train": 0.0}
+    owners = {"collect_rollouts": model, "step": fleet, "train": model}
 
     def timed(name: str):
-        method = getattr(model, name)
+        method = getattr(owners[name], name)
 
         def call(*args, **kwargs):
             start = time.perf_counter()
@@ -97,10 +100,10 @@ def ppo_time_split(steps: int = PPO_STEPS["levers"]) -> tuple[float, float, floa
         return call
 
     for name in seconds:
-        setattr(model, name, timed(name))
+        setattr(owners[name], name, timed(name))
     model.learn(steps)
     model.get_env().close()
-    return seconds["collect_rollouts"], seconds["train"], model.num_timesteps
+    return seconds, model.num_timesteps
 
 
 def physics_ceiling(threads: int, steps: int = CHUNKS * CALLS) -> float:
@@ -163,9 +166,11 @@ def main() -> None:
     ceiling = physics_ceiling(threads)
     print(f"physics ceiling: raw mj_step in {threads} threads at PPO's first actions {ceiling:.0f} env steps/s, "
           f"×{ceiling / defaults:.2f} SB3's defaults")  # fmt: skip
-    collect, train, steps = ppo_time_split()
-    print(f"algo=ppo_hexapod's time: collecting rollouts {collect:.1f} s ({collect / (collect + train):.0%}; the "
-          f"physics at its ceiling would take {steps / ceiling:.1f} s of it), training {train:.1f} s")  # fmt: skip
+    seconds, steps = ppo_time_split()
+    collect, robots, train = seconds["collect_rollouts"], seconds["step"], seconds["train"]
+    print(f"algo=ppo_hexapod's time: collecting rollouts {collect:.1f} s ({collect / (collect + train):.0%}), of it "
+          f"stepping the robots {robots:.1f} s ({steps / robots:.0f} env steps/s; at the ceiling's rate "
+          f"{steps / ceiling:.1f} s), training {train:.1f} s")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -85,6 +85,17 @@ def test_gymnasium_builds_the_vector_env_from_its_id():
     vector.close()
 
 
+@pytest.mark.parametrize("env_id", ["bioswim/HexapodTerrain-v0", "bioswim/FishSpeed-v0"])
+def test_a_vector_env_takes_gymnasiums_seeds_one_per_env(env_id):
+    vector = gym.make_vec(env_id, num_envs=3, vectorization_mode="vector_entry_point")
+    by_list, _ = vector.reset(seed=[5, 6, 7])
+    assert vector.unwrapped.np_random_seed == 5
+    np.testing.assert_array_equal(by_list, vector.reset(seed=5)[0])  # the envs start as they do from one seed
+    with pytest.raises(ValueError, match="seed: one int, or a list of 3 seeds"):
+        vector.reset(seed=[1, 2])
+    vector.close()
+
+
 def test_the_vector_entry_point_refuses_a_render_mode():
     with pytest.raises(ValueError, match="render_mode"):
         gym.make_vec(

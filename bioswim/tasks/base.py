@@ -57,3 +57,11 @@ class TaskVector(VectorEnv):
         self.single_action_space = task.action_space
         self.observation_space = batch_space(task.observation_space, num_envs)
         self.action_space = batch_space(task.action_space, num_envs)
+
+    def seed_np_random(self, seed: int | list[int | None] | None) -> None:
+        """Seed np_random from one int, or from Gymnasium's list of one seed per env (the first seeds it)."""
+        if isinstance(seed, (list, tuple)):
+            if len(seed) != self.num_envs:
+                raise ValueError(f"seed: one int, or a list of {self.num_envs} seeds (one per env), not {len(seed)}")
+            seed = seed[0]
+        VectorEnv.reset(self, seed=seed)

@@ -30,9 +30,9 @@ class SwimSpeedVector(TaskVector):
         self._commands = np.zeros(self.num_envs)  # φc / Φ held over the last step
         self._ended = False
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
+    def reset(self, *, seed: int | list[int | None] | None = None, options: dict | None = None):
         """Start every episode with the fish at rest."""
-        super().reset(seed=seed)
+        self.seed_np_random(seed)
         self._reset_state()
         return self._observations(), {}
 

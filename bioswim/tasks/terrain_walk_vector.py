@@ -31,9 +31,9 @@ class TerrainWalkVector(TaskVector):
         self._count = np.zeros(num_envs, dtype=int)
         self._last_x = np.zeros(num_envs)
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
+    def reset(self, *, seed: int | list[int | None] | None = None, options: dict | None = None):
         """Spawn every robot standing above the start of the terrain (no randomness: the seed only seeds np_random)."""
-        super().reset(seed=seed)
+        self.seed_np_random(seed)
         for index in range(self.num_envs):
             self.fleet.reset(index)
         self._count[:] = 0

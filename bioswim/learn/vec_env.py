@@ -56,9 +56,9 @@ class BatchedVecEnv(VecEnv):
             if not (same_step or dones.all()):
                 raise RuntimeError("BatchedVecEnv needs envs whose episodes end together, or same-step autoreset")
             last_observations = info["final_obs"] if same_step else observations
+            elapsed = time.time() - self._started
             for i in np.flatnonzero(dones):
                 infos[i]["terminal_observation"] = last_observations[i]
-                elapsed = time.time() - self._started
                 infos[i]["episode"] = {"r": self._returns[i], "l": int(self._lengths[i]), "t": elapsed}
             self._returns[dones] = 0.0
             self._lengths[dones] = 0

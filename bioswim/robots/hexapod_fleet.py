@@ -32,13 +32,13 @@ class HexapodFleet:
         """`Hexapod.step` of every copy on its row of joint speeds (rad/s), raising `Diverged` if one diverges."""
         self._threads.each(lambda index: self.robots[index].step(joint_velocities_rad_s[index], nstep), self.count)
 
-    def configurations(self) -> np.ndarray:
-        """Each copy's body position (m), orientation quaternion and 18 joint angles (rad): (count, 25)."""
-        return np.array([robot.configuration() for robot in self.robots])
+    def configurations(self, indices) -> np.ndarray:
+        """Body position (m), orientation quaternion, 18 joint angles (rad) of the copies at `indices`, a row each."""
+        return np.array([self.robots[i].configuration() for i in indices])
 
-    def foot_contacts(self) -> np.ndarray:
-        """Each copy's feet on the ground, in `LEGS` order: (count, 6) booleans."""
-        return np.array([robot.foot_contacts() for robot in self.robots])
+    def foot_contacts(self, indices) -> np.ndarray:
+        """The feet on the ground of the copies at `indices`, in `LEGS` order: 6 booleans a row."""
+        return np.array([self.robots[i].foot_contacts() for i in indices])
 
     def is_flipped(self) -> np.ndarray:
         """Whether each copy's up axis tilts more than `flip_tilt_deg` from world up: (count,) booleans."""

@@ -37,8 +37,7 @@ class TerrainWalkVector(TaskVector):
         for index in range(self.num_envs):
             self.fleet.reset(index)
         self._count[:] = 0
-        observations = self._observations()
-        self._last_x[:] = self.fleet.configurations()[:, 0]
+        observations, self._last_x[:] = self._observe(range(self.num_envs))
         return observations, {}
 
     def step(self, actions):
@@ -46,7 +45,7 @@ class TerrainWalkVector(TaskVector):
         task = self.task
         np.multiply(actions, task.robot.max_joint_speed_rad_s, out=self._commands)
         self.fleet.step(self._commands, task.nstep)
-        observations = self._observations()
+        observations, _ = self._observe(range(self.num_envs))
         x = observations[:, 0].astype(np.float64)
         rewards, lifted = walk_reward(x, self._last_x, observations[:, -6:], task.cases, task.gait_weight)
         self._last_x = x
@@ -60,21 +59,21 @@ class TerrainWalkVector(TaskVector):
             final_info = {"legs_lifted": lifted, "_legs_lifted": ended, "x_m": x.copy(), "_x_m": ended}
             info = {**step_info, "final_info": final_info, "_final_info": ended}
             info["final_obs"], info["_final_obs"] = np.full(self.num_envs, None, dtype=object), ended
-            for index in np.flatnonzero(ended):
+            restarted = np.flatnonzero(ended)
+            for index in restarted:
                 info["final_obs"][index] = observations[index].copy()
                 self.fleet.reset(index)
-                self._count[index] = 0
-            observations[ended] = self._observations()[ended]
-            self._last_x[ended] = self.fleet.configurations()[ended, 0]
+            self._count[restarted] = 0
+            observations[restarted], self._last_x[restarted] = self._observe(restarted)
         return observations, rewards, terminated, truncated, info
 
-    def _observations(self) -> np.ndarray:
-        """TerrainWalk's observation of every env: (num_envs, 31) float32."""
-        out = np.empty((self.num_envs, *self.single_observation_space.shape), dtype=np.float32)
-        configurations = self.fleet.configurations()
+    def _observe(self, indices) -> tuple[np.ndarray, np.ndarray]:
+        """TerrainWalk's observations of the envs at `indices` (float32 rows) and their bodies' x (m, float64)."""
+        configurations = self.fleet.configurations(indices)
+        out = np.empty((len(configurations), *self.single_observation_space.shape), dtype=np.float32)
         out[:, : configurations.shape[1]] = configurations
-        out[:, configurations.shape[1] :] = self.fleet.foot_contacts()
-        return out
+        out[:, configurations.shape[1] :] = self.fleet.foot_contacts(indices)
+        return out, configurations[:, 0]
 
     def close_extras(self, **kwargs: Any) -> None:
         """Stop the fleet's threads (VectorEnv.close calls this once)."""
